@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Installs everything the workspace needs to build, run, test, benchmark and show RViz under Xvfb,
+# from Debian's own ROS 1 packages (bookworm and trixie ship them; they install to /usr).
+# Idempotent: when every package is already installed it only verifies and returns.
+# Usage: scripts/install_deps.sh            (FORCE=1 re-runs apt-get even if all are present)
+set -euo pipefail
+
+PACKAGES=(
+  # build
+  build-essential cmake catkin catkin-lint ros-base-dev ros-message-generation
+  # libraries the C++ code links against
+  liboctomap-dev octomap-tools libpcl-dev libpcl-conversions-dev
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
+  libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev
+  ros-visualization-msgs libinteractive-markers-dev python3-interactive-markers
+  libdiagnostic-updater-dev python3-diagnostic-msgs
+  libdepth-image-proc-dev libnodeletlib-dev libnodeletlib-tools
+  libcv-bridge-dev python3-cv-bridge libimage-geometry-dev
+  libopenni2-dev
+  # python side
+  python3-numpy python3-yaml python3-scipy python3-matplotlib python3-tqdm python3-pytest
+  # tests
+  googletest libgtest-dev librostest-dev python3-rostest
+  # RViz under a virtual screen, and screenshots of it
+  rviz xvfb imagemagick x11-utils
+)
+
+die() { echo "install_deps.sh: ERROR: $*" >&2; exit 1; }
+
+check_distribution() {
+  [ -r /etc/os-release ] || die "cannot read /etc/os-release; this script supports Debian 12/13."
+  # shellcheck disable=SC1091
+  . /etc/os-release
+  case "${ID:-}:${VERSION_CODENAME:-}" in
+    debian:bookworm|debian:trixie) ;;
+    *) echo "install_deps.sh: WARNING: ${PRETTY_NAME:-unknown} is untested; Debian 12 (bookworm)" \
+            "and 13 (trixie) ship the ROS 1 packages this workspace uses." >&2 ;;
+  esac
+}
+
+missing_packages() {
+  local pkg
+  for pkg in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}\n' "$pkg" 2>/dev/null | grep -q '^install ok installed$' || echo "$pkg"
+  done
+}
+
+install_packages() {
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  local unavailable=()
+  local pkg
+  for pkg in "$@"; do
+    apt-cache show "$pkg" >/dev/null 2>&1 || unavailable+=("$pkg")
+  done
+  if [ "${#unavailable[@]}" -gt 0 ]; then
+    die "these packages are not in this distribution's archive: ${unavailable[*]}." \
+        "Debian's ROS 1 packages (catkin, ros-base-dev, ...) exist in Debian 12 and 13 only."
+  fi
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "$@"
+}
+
+verify() {
+  local failed=0
+  command -v catkin_make >/dev/null || { echo "catkin_make not found" >&2; failed=1; }
+  /usr/bin/python3 -c 'import rospy, rosbag, rostest, dynamic_reconfigure, tf2_ros, numpy, yaml' \
+    || { echo "/usr/bin/python3 cannot import the ROS python modules" >&2; failed=1; }
+  [ -f /usr/share/octomap/octomap-config.cmake ] || [ -n "$(find /usr/lib /usr/share -name 'octomap-config.cmake' -print -quit 2>/dev/null)" ] \
+    || { echo "liboctomap-dev cmake config missing" >&2; failed=1; }
+  command -v Xvfb >/dev/null || { echo "Xvfb not found" >&2; failed=1; }
+  command -v rviz >/dev/null || { echo "rviz not found" >&2; failed=1; }
+  [ "$failed" -eq 0 ] || die "installed packages did not verify (see above)."
+  echo "install_deps.sh: all dependencies present and verified."
+}
+
+main() {
+  check_distribution
+  mapfile -t missing < <(missing_packages)
+  if [ "${#missing[@]}" -gt 0 ] || [ "${FORCE:-0}" = "1" ]; then
+    echo "install_deps.sh: installing ${#missing[@]} missing package(s): ${missing[*]:-}"
+    install_packages "${PACKAGES[@]}"
+  fi
+  verify
+}
+
+main "$@"

@@ -1,0 +1,1 @@
+# Targets of the detector part (core library, detector_node, detect CLI, tests, bench).
