@@ -19,6 +19,7 @@ PACKAGES=(
   libopenni2-dev
   # python side
   python3-numpy python3-yaml python3-scipy python3-matplotlib python3-tqdm python3-pytest
+  python3-jsonschema
   # tests
   googletest libgtest-dev librostest-dev python3-rostest
   # RViz under a virtual screen, and screenshots of it
