@@ -17,19 +17,19 @@ objects:
   - id: box_b1
     type: small_box
     model: "06432_large"       # 594 x 396 x 314 mm (SPEC §6)
-    on: {rack: rack_r1, level: 0, x_m: -0.6}   # resting on shelf level 0, 0.6 m left of centre
+    on_rack: {rack: rack_r1, level: 0, x_m: -0.6}   # resting on shelf level 0, 0.6 m left of centre
   - id: box_b2
     type: small_box
     model: BNA20               # 600 x 400 x 200 mm
-    on: {rack: rack_r1, level: 0, x_m: 0.2, yaw_deg: 90}
+    on_rack: {rack: rack_r1, level: 0, x_m: 0.2, yaw_deg: 90}
   - id: box_b3
     type: small_box
     model: ANC20               # 400 x 300 x 200 mm
-    on: {rack: rack_r1, level: 1, x_m: 0.0}
+    on_rack: {rack: rack_r1, level: 1, x_m: 0.0}
   - id: box_b4
     type: small_box
     model: "06422"             # 594 x 396 x 214 mm
-    on: {rack: rack_r1, level: slope, x_m: 0.5}   # empty box on the evacuation slope (tilted)
+    on_rack: {rack: rack_r1, level: slope, x_m: 0.5}   # empty box on the evacuation slope (tilted)
   - id: pallet_p1
     type: pallet
     model: "00081"             # 1150 x 800 x 730 mm
