@@ -9,7 +9,7 @@ PACKAGES=(
   # build
   build-essential cmake catkin catkin-lint ros-base-dev ros-message-generation
   # libraries the C++ code links against
-  liboctomap-dev octomap-tools libpcl-dev libpcl-conversions-dev
+  liboctomap-dev octomap-tools libpcl-dev libpcl-conversions-dev libyaml-cpp-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev
   ros-visualization-msgs libinteractive-markers-dev python3-interactive-markers

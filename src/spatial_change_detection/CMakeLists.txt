@@ -31,7 +31,7 @@ generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES scd_core
+  LIBRARIES scd_core scd_ros_conversions
   CATKIN_DEPENDS
     diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters message_runtime
     octomap_compat_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs

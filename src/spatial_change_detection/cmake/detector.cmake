@@ -1,1 +1,32 @@
 # Targets of the detector part (core library, detector_node, detect CLI, tests, bench).
+
+# ROS-free core: octree I/O, comparison, clustering, regions (no ros/ includes, no catkin libs).
+add_library(scd_core
+  src/octree_io.cpp
+)
+target_link_libraries(scd_core ${OCTOMAP_LIBRARIES})
+
+# octomap_compat_msgs::Octomap <-> liboctomap trees (used by the detector and the octree builder).
+add_library(scd_ros_conversions src/octomap_conversions.cpp)
+add_dependencies(scd_ros_conversions ${catkin_EXPORTED_TARGETS})
+target_link_libraries(scd_ros_conversions scd_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
+
+install(TARGETS scd_core scd_ros_conversions
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  # Debian's catkin links gtest without its main(); our tests use the stock one.
+  function(scd_add_gtest name)
+    catkin_add_gtest(${name} ${ARGN})
+    target_link_libraries(${name} GTest::gtest_main)
+  endfunction()
+
+  scd_add_gtest(scd_test_octomap_conversions test/test_octomap_conversions.cpp)
+  target_link_libraries(scd_test_octomap_conversions scd_ros_conversions)
+endif()
