@@ -12,6 +12,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(octomap REQUIRED)
   find_package(rostest REQUIRED)
   # liboctomap-built reference for the Python round-trip tests (test/test_*.py find it in devel).
+  # A test-only program: it is never installed.
+  #catkin_lint: ignore uninstalled_target
   add_executable(octree_fixture_tool test/octree_fixture_tool.cpp)
   target_include_directories(octree_fixture_tool SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(octree_fixture_tool ${OCTOMAP_LIBRARIES})

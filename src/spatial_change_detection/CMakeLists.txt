@@ -26,7 +26,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(octomap REQUIRED)
 
 add_message_files(FILES Inconsistency.msg InconsistencyArray.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
 catkin_package(
