@@ -3,8 +3,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:$PATH
+# setup.bash reads unset variables, so it runs without -u.
+set +u
 # shellcheck disable=SC1091
 source devel/setup.bash
+set -u
 mkdir -p bench/results
 status=0
 for bench in bench/run_*.sh; do

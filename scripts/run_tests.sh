@@ -7,8 +7,11 @@ set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 export PATH=/usr/bin:$PATH
+# setup.bash reads unset variables, so it runs without -u.
+set +u
 # shellcheck disable=SC1091
 source devel/setup.bash
+set -u
 results=$root/build/test_results
 rm -rf "$results"
 mkdir -p "$results/pytest"
