@@ -1,0 +1,126 @@
+"""The matching rule and the TP/FP/TN/FN scoring (issue 5 section 2), as pure functions.
+
+Per class (exceeding, missing) of one pair:
+- a detected cluster is a TP for a ground-truth change of the same kind if the cluster's centre
+  lies inside the change's box grown by ``margin_m`` (one voxel) on every side; each change is
+  matched at most once, each cluster at most once (maximum matching, so the count does not depend
+  on the order of the clusters);
+- a cluster matching no change is an FP (a second cluster inside an already matched box too);
+- an unmoving object whose box no cluster of that class overlaps (volume > 0) is a TN;
+- a change with no cluster is an FN.
+TPR = TP / (TP + FN), FPR = FP / (FP + TN); None when the denominator is 0.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry import KINDS
+
+
+@dataclass
+class Match:
+    """A TP: which cluster matched which box, and how far off it was."""
+
+    box_id: str
+    cluster_index: int
+    center_error_m: float          # |reported centre - box centre|
+    bounds_center_error_m: float   # |centre of the cluster bounds - box centre|
+    volume_m3: float               # reported cluster volume
+    box_volume_m3: float
+
+
+@dataclass
+class ClassScore:
+    """Counts of one class, for one pair or summed over many."""
+
+    tp: int = 0
+    fp: int = 0
+    tn: int = 0
+    fn: int = 0
+    matches: list = field(default_factory=list)
+
+    @property
+    def tpr(self):
+        """TP / (TP + FN), or None without any change."""
+        return self.tp / (self.tp + self.fn) if self.tp + self.fn else None
+
+    @property
+    def fpr(self):
+        """FP / (FP + TN), or None without negatives."""
+        return self.fp / (self.fp + self.tn) if self.fp + self.tn else None
+
+    def __add__(self, other):
+        return ClassScore(self.tp + other.tp, self.fp + other.fp, self.tn + other.tn,
+                          self.fn + other.fn, self.matches + other.matches)
+
+    def as_dict(self):
+        """Counts, rates and centre-error medians, for JSON."""
+        centre = [m.center_error_m for m in self.matches]
+        bounds = [m.bounds_center_error_m for m in self.matches]
+        return {"tp": self.tp, "fp": self.fp, "tn": self.tn, "fn": self.fn,
+                "tpr": self.tpr, "fpr": self.fpr,
+                "center_error_median_m": float(np.median(centre)) if centre else None,
+                "bounds_center_error_median_m": float(np.median(bounds)) if bounds else None}
+
+
+def _candidates(changes, clusters, margin_m):
+    """For each cluster index, the indices of the changes whose grown box holds its centre."""
+    return [[j for j, box in enumerate(changes) if box.contains(c.center, margin_m)]
+            for c in clusters]
+
+
+def _max_matching(candidates, n_changes):
+    """Maximum bipartite matching (Kuhn's augmenting paths). Returns {cluster: change}."""
+    owner = [None] * n_changes   # change index -> cluster index
+
+    def augment(i, seen):
+        for j in candidates[i]:
+            if j in seen:
+                continue
+            seen.add(j)
+            if owner[j] is None or augment(owner[j], seen):
+                owner[j] = i
+                return True
+        return False
+
+    for i in range(len(candidates)):
+        augment(i, set())
+    return {i: j for j, i in enumerate(owner) if i is not None}
+
+
+def score_class(changes, unmoving, clusters, margin_m):
+    """ClassScore of one class of one pair.
+
+    changes: list of Box (ground-truth changes of this kind); unmoving: list of Box; clusters:
+    list of Detection of this kind; margin_m: how much each box is grown for matching [m].
+    """
+    if margin_m < 0:
+        raise ValueError(f"margin_m must be >= 0, got {margin_m}")
+    matched = _max_matching(_candidates(changes, clusters, margin_m), len(changes))
+    score = ClassScore()
+    for i, j in sorted(matched.items()):
+        c, box = clusters[i], changes[j]
+        score.matches.append(Match(
+            box.id, i, float(np.linalg.norm(np.asarray(c.center) - box.center)),
+            float(np.linalg.norm(c.bounds_center - box.center)), c.volume_m3, box.volume))
+    score.tp = len(matched)
+    score.fn = len(changes) - score.tp
+    score.fp = len(clusters) - score.tp
+    score.tn = sum(1 for box in unmoving
+                   if not any(box.overlaps(c.min, c.max) for c in clusters))
+    return score
+
+
+def score_pair(truth, detections, margin_m, kinds=KINDS):
+    """{kind: ClassScore} of one pair. truth: truth.PairTruth; detections: list of Detection."""
+    return {kind: score_class(truth.changes(kind), truth.unmoving,
+                              [d for d in detections if d.kind == kind], margin_m)
+            for kind in kinds}
+
+
+def total(scores):
+    """Sum of ClassScores (an empty list gives zeros)."""
+    out = ClassScore()
+    for s in scores:
+        out = out + s
+    return out
