@@ -123,3 +123,15 @@ def test_serialised_header_parses_back_to_the_same_tree(fixtures):
     tree = read_octree_file(str(fixtures / "scene.bt"))
     assert parse_octree_bytes(serialise_octree(tree)) == tree
     assert isinstance(tree, Octree)
+
+
+@pytest.mark.parametrize("name", ["scene.bt", "scene.ot"])
+def test_octomap_tools_convert_octree_reads_our_files(fixtures, tmp_path, name):
+    """Debian's octomap-tools (liboctomap's own CLI) accepts what we write, and agrees on its content."""
+    import subprocess
+
+    ours = tmp_path / ("ours_" + name)
+    write_octree_file(str(ours), read_octree_file(str(fixtures / name)))
+    converted = tmp_path / "converted.ot"
+    subprocess.run(["convert_octree", str(ours), str(converted)], check=True, capture_output=True)
+    assert fixture_tool.run("leaves", converted) == fixture_tool.run("leaves", fixtures / name)
