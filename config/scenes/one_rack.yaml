@@ -36,4 +36,4 @@ objects:
     pose: {position: [2.2, -0.2, 0.0], rpy_deg: [0, 0, 90]}
   - id: person_1
     type: person               # default size 0.5 x 0.3 x 1.75 m
-    pose: {position: [-1.8, -1.6, 0.0], rpy_deg: [0, 0, 0]}
+    pose: {position: [-1.6, -0.4, 0.0], rpy_deg: [0, 0, 20]}   # beside the rack end

@@ -160,7 +160,9 @@ def _parse_object(entry, index, known):
         raise SceneError(f"{where}: duplicate or reserved id")
     unknown = set(entry) - _OBJECT_KEYS
     if unknown:
-        raise SceneError(f"{where}: unknown keys {sorted(unknown)}")
+        hint = " (a bare 'on:' key reads as true in YAML 1.1: use 'on_rack:')" \
+            if True in unknown else ""
+        raise SceneError(f"{where}: unknown keys {sorted(map(str, unknown))}{hint}")
     otype = entry.get("type")
     if otype not in catalog.OBJECT_TYPES:
         raise SceneError(f"{where}: type must be one of {catalog.OBJECT_TYPES}, got {otype!r}")
