@@ -1,0 +1,143 @@
+"""searchable_space_tool node: two corner handles in RViz span the searchable box."""
+from dataclasses import dataclass, field
+import os
+from typing import List
+
+from interactive_markers.interactive_marker_server import InteractiveMarkerServer
+from interactive_markers.menu_handler import MenuHandler
+import rospy
+from visualization_msgs.msg import InteractiveMarkerFeedback, MarkerArray
+
+from region_definition_tool.srv import FilePath
+
+from . import markers
+from .geometry import Box, GeometryError
+from .node_common import file_service, make_lock, param_vec3, synchronized
+from .searchable_space import SearchableSpace, load_searchable_space, save_searchable_space
+from .yaml_io import FormatError
+
+CORNERS = ("corner_a", "corner_b")
+
+
+@dataclass
+class SearchableToolConfig:
+    """Parameters of the searchable-space tool (private params of the same names)."""
+
+    frame_id: str = "world"
+    file: str = "searchable_space.yaml"     # default save/load path
+    initial_min_m: List[float] = field(default_factory=lambda: [-1.0, -1.0, 0.0])
+    initial_max_m: List[float] = field(default_factory=lambda: [1.0, 1.0, 2.0])
+    handle_diameter_m: float = 0.08
+
+    def validate(self) -> None:
+        Box.from_min_max(self.initial_min_m, self.initial_max_m)  # raises GeometryError
+        if not self.handle_diameter_m > 0.0:
+            raise ValueError(f"handle_diameter_m must be > 0, got {self.handle_diameter_m}")
+
+    @classmethod
+    def from_params(cls) -> "SearchableToolConfig":
+        d = cls()
+        config = cls(frame_id=rospy.get_param("~frame_id", d.frame_id), file=rospy.get_param("~file", d.file),
+                     initial_min_m=param_vec3("~initial_min_m", d.initial_min_m),
+                     initial_max_m=param_vec3("~initial_max_m", d.initial_max_m),
+                     handle_diameter_m=float(rospy.get_param("~handle_diameter_m", d.handle_diameter_m)))
+        config.validate()
+        return config
+
+
+class SearchableSpaceTool:
+    """Keeps two corner markers and the box between them; saves/loads the shared YAML."""
+
+    def __init__(self, config: SearchableToolConfig):
+        self.config = config
+        self._lock = make_lock()
+        self.frame_id = config.frame_id
+        self.corners = {CORNERS[0]: tuple(config.initial_min_m), CORNERS[1]: tuple(config.initial_max_m)}
+        self.server = InteractiveMarkerServer(rospy.get_name())
+        self.menu = MenuHandler()
+        self.menu.insert("Save to file", callback=self._on_save_menu)
+        self.menu.insert("Load from file", callback=self._on_load_menu)
+        self.box_pub = rospy.Publisher("~box", MarkerArray, queue_size=1, latch=True)
+        rospy.Service("~save", FilePath, file_service(self.save, lambda: self.config.file, "save searchable space"))
+        rospy.Service("~load", FilePath, file_service(self.load, lambda: self.config.file, "load searchable space"))
+        if config.file and os.path.exists(os.path.expanduser(config.file)):
+            try:
+                rospy.loginfo("searchable_space_tool: %s", self.load(os.path.expanduser(config.file)))
+            except FormatError as err:
+                rospy.logerr("searchable_space_tool: ignoring %s", err)
+        self._rebuild()
+
+    def box(self) -> Box:
+        """The current box; raises GeometryError if the corners coincide on an axis."""
+        return Box.from_corners(*self.corners.values())
+
+    @synchronized
+    def save(self, path: str) -> str:
+        try:
+            space = SearchableSpace(self.box(), self.frame_id)
+        except GeometryError as err:
+            raise FormatError(f"cannot save: {err}") from None
+        save_searchable_space(path, space)
+        return f"saved min {list(space.box.min)} max {list(space.box.max)} to {path}"
+
+    @synchronized
+    def load(self, path: str) -> str:
+        space = load_searchable_space(path)
+        self.frame_id = space.frame_id
+        self.corners = {CORNERS[0]: space.box.min, CORNERS[1]: space.box.max}
+        self._rebuild()
+        return f"loaded min {list(space.box.min)} max {list(space.box.max)} from {path}"
+
+    def _rebuild(self):
+        for name, position in self.corners.items():
+            marker = markers.handle_marker(name, self.frame_id, position, self.config.handle_diameter_m,
+                                           description="searchable space")
+            self.server.insert(marker, self._on_feedback)
+            self.menu.apply(self.server, name)
+        self.server.applyChanges()
+        self._publish_box()
+
+    @synchronized
+    def _on_feedback(self, feedback):
+        if feedback.event_type != InteractiveMarkerFeedback.POSE_UPDATE:
+            return
+        if feedback.marker_name in self.corners:
+            self.corners[feedback.marker_name] = markers.position_of(feedback.pose)
+            self._publish_box()
+            self.server.applyChanges()
+
+    def _publish_box(self):
+        try:
+            box = self.box()
+        except GeometryError as err:
+            rospy.logwarn_throttle(2.0, "searchable_space_tool: %s", err)
+            return
+        self.box_pub.publish(MarkerArray(markers=[
+            markers.box_solid(0, self.frame_id, box, markers.SEARCHABLE_RGBA, ns="searchable_space"),
+            markers.box_outline(1, self.frame_id, box, markers.SEARCHABLE_RGBA, ns="searchable_space"),
+        ]))
+
+    def _on_save_menu(self, _feedback):
+        self._menu_file_action(self.save, "save")
+
+    def _on_load_menu(self, _feedback):
+        self._menu_file_action(self.load, "load")
+
+    def _menu_file_action(self, action, what):
+        try:
+            rospy.loginfo("searchable_space_tool: %s", action(os.path.expanduser(self.config.file)))
+        except FormatError as err:
+            rospy.logerr("searchable_space_tool: %s failed: %s", what, err)
+
+
+def main():
+    rospy.init_node("searchable_space_tool")
+    try:
+        config = SearchableToolConfig.from_params()
+    except (ValueError, GeometryError) as err:
+        rospy.logfatal("searchable_space_tool: bad parameters: %s", err)
+        return 1
+    rospy.loginfo("searchable_space_tool: %s", config)
+    SearchableSpaceTool(config)
+    rospy.spin()
+    return 0
