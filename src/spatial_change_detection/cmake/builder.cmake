@@ -1,1 +1,30 @@
 # Targets of the octree builder part (octree_builder_node, build_octree CLI, tests, bench).
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# ROS-free core: integrator, depth -> points, searchable-space file, parameters, octree files.
+add_library(scd_builder
+  src/builder/builder_params.cpp
+  src/builder/depth_to_points.cpp
+  src/builder/fast_integrator.cpp
+  src/builder/integrator_config.cpp
+  src/builder/morton_update.cpp
+  src/builder/octree_file.cpp
+  src/builder/searchable_space.cpp
+)
+target_link_libraries(scd_builder ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
+
+install(TARGETS scd_builder
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(scd_test_builder_core
+    test/builder/test_fast_integrator.cpp
+    test/builder/test_builder_inputs.cpp
+  )
+  target_compile_definitions(scd_test_builder_core PRIVATE
+    SCD_PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(scd_test_builder_core scd_builder ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,30 @@
+# Parameters of octree_builder_node (load into its private namespace; names as octomap_server's
+# where it has one). Every key here is read by src/builder/builder_params.cpp and checked against
+# it by test/builder/test_builder_inputs.cpp.
+
+# --- map ----------------------------------------------------------------------------------------
+frame_id: world               # fixed frame of the map; clouds are transformed into it by tf
+resolution: 0.05              # [m] leaf edge length (0.02 for small boxes, 0.05 for racks)
+
+# --- sensor model: log-odds update with clamping (dissertation eq. 3.2-3.4) -------------------
+sensor_model:
+  hit: 0.7                    # P(occupied) of a voxel holding an endpoint, in (0.5, 1)
+  miss: 0.4                   # P(occupied) of a voxel a ray passes through, in (0, 0.5)
+  min: 0.12                   # lower clamping probability, 0 < min < max
+  max: 0.97                   # upper clamping probability, min < max < 1
+  max_range: -1.0             # [m] rays are cut here, farther endpoints not marked; -1 = unlimited
+
+# --- searchable space: only voxels inside this box are updated ---------------------------------
+searchable_space_file: ""     # searchable-space YAML (frame_id, min, max); wins over the lists below
+searchable_space:
+  min: []                     # [m] [x, y, z] lower corner in frame_id; [] together with max = no box
+  max: []                     # [m] [x, y, z] upper corner in frame_id
+
+# --- integration ---------------------------------------------------------------------------------
+num_threads: 2                # ray-casting threads, 1..16
+tf_queue_size: 5              # clouds waiting for their transform; older ones are dropped (and counted)
+
+# --- output ----------------------------------------------------------------------------------------
+publish_rate_hz: 1.0          # [Hz] octomap_binary / octomap_full (latched) rate; <= 0: after every cloud
+save_path: octree.ot          # file for ~save and save_on_shutdown; .ot = full, .bt = binary
+save_on_shutdown: false       # write save_path when the node exits (Ctrl-C / end of launch)

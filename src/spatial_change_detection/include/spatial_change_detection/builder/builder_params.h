@@ -1,0 +1,57 @@
+/**
+ * @file builder_params.h
+ * @brief The octree builder node's parameters and the one place that reads them. ROS-free: values
+ *        come through a ParamSource (rosparam in the node, YAML in tests).
+ */
+#ifndef SPATIAL_CHANGE_DETECTION_BUILDER_BUILDER_PARAMS_H
+#define SPATIAL_CHANGE_DETECTION_BUILDER_BUILDER_PARAMS_H
+
+#include <string>
+#include <vector>
+
+#include "spatial_change_detection/builder/integrator_config.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+/** Everything octree_builder_node is configured with (names as in config/builder.yaml). */
+struct BuilderNodeConfig
+{
+  std::string frame_id = "world";     ///< fixed frame of the map; clouds are transformed into it
+  IntegratorConfig integrator;        ///< resolution, sensor model, crop box, threads
+  std::string searchable_space_file;  ///< searchable-space YAML, the crop box ("" = none/params)
+  double publish_rate_hz = 1.0;       ///< map publishing rate [Hz]; <= 0: after every cloud
+  std::string save_path = "octree.ot";  ///< file for ~save and save_on_shutdown (.ot or .bt)
+  bool save_on_shutdown = false;      ///< write save_path when the node exits
+  int tf_queue_size = 5;              ///< clouds waiting for their transform before being dropped
+
+  /** @throws std::invalid_argument naming the bad parameter. */
+  void validate() const;
+  /** @return a multi-line summary for the start-up log. */
+  std::string toString() const;
+};
+
+/** Where parameter values come from. Names are relative ("sensor_model/hit"). */
+class ParamSource
+{
+public:
+  virtual ~ParamSource() = default;
+  virtual double getDouble(const std::string& name, double fallback) = 0;
+  virtual int getInt(const std::string& name, int fallback) = 0;
+  virtual bool getBool(const std::string& name, bool fallback) = 0;
+  virtual std::string getString(const std::string& name, const std::string& fallback) = 0;
+  virtual std::vector<double> getDoubleList(const std::string& name, const std::vector<double>& fallback) = 0;
+};
+
+/**
+ * Reads every parameter (defaults for absent ones), loads the searchable-space file if given
+ * (else the box from searchable_space/min and /max if both are set), and validates.
+ * @throws std::invalid_argument on a bad value, std::runtime_error on an unreadable file.
+ */
+BuilderNodeConfig readBuilderNodeConfig(ParamSource& source);
+
+}  // namespace builder
+}  // namespace spatial_change_detection
+
+#endif  // SPATIAL_CHANGE_DETECTION_BUILDER_BUILDER_PARAMS_H

@@ -1,0 +1,86 @@
+/**
+ * @file fast_integrator.h
+ * @brief Point cloud -> OctoMap integration with ray casting, several times faster than
+ *        OcTree::insertPointCloud. ROS-free.
+ *
+ * Result: the same tree as `tree.insertPointCloud(cloud, origin, max_range, false, true)`
+ * (discretize = true: one ray per endpoint voxel, cast to the voxel centre), which differs from
+ * the plain call (discretize = false) only in the free cells of rays ending in the same voxel:
+ * occupied cells are identical, free cells agree to a few percent (see test_fast_integrator.cpp).
+ * Further documented differences:
+ *  - non-finite points (NaN/inf) are skipped (liboctomap would produce garbage keys);
+ *  - crop box: occupied updates only for endpoints inside the box, free updates for every voxel
+ *    inside the box that any ray crosses, also rays from outside or ending outside. liboctomap's
+ *    BBX mode instead drops every ray whose endpoint lies outside the box, so a camera outside the
+ *    searchable space would never clear free space inside it (rays entering the box start their
+ *    traversal at its face: the same voxels up to floating-point ties at voxel corners).
+ * How it is fast: endpoints are discretised and deduplicated in a dense voxel grid, free keys are
+ * deduplicated in the same grid (no hash sets), rays are cut to the crop box analytically, rays
+ * are cast on num_threads threads, and the tree is updated in one Morton-ordered descent instead
+ * of one root-to-leaf search per key.
+ */
+#ifndef SPATIAL_CHANGE_DETECTION_BUILDER_FAST_INTEGRATOR_H
+#define SPATIAL_CHANGE_DETECTION_BUILDER_FAST_INTEGRATOR_H
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <octomap/OcTree.h>
+#include <octomap/Pointcloud.h>
+
+#include "spatial_change_detection/builder/integrator_config.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+/** What one integrate() call did. */
+struct IntegrationStats
+{
+  std::size_t input_points = 0;     ///< points given
+  std::size_t skipped_points = 0;   ///< non-finite or outside the tree's coordinate range
+  std::size_t unique_endpoints = 0; ///< distinct endpoint voxels (rays actually cast)
+  std::size_t occupied_updates = 0; ///< voxels updated as hit
+  std::size_t free_updates = 0;     ///< voxels updated as miss
+};
+
+class VoxelMarkGrid;
+
+/** Integrates point clouds into an OcTree. Not thread-safe; one instance per tree. */
+class FastIntegrator
+{
+public:
+  /** @throws std::invalid_argument if config.validate() does. */
+  explicit FastIntegrator(const IntegratorConfig& config);
+  ~FastIntegrator();
+  FastIntegrator(const FastIntegrator&) = delete;
+  FastIntegrator& operator=(const FastIntegrator&) = delete;
+
+  /** @return a new empty tree with the configured resolution and sensor model. */
+  std::unique_ptr<octomap::OcTree> makeTree() const;
+  /** Sets the tree's hit/miss/clamping probabilities from the config. */
+  void applySensorModel(octomap::OcTree& tree) const;
+
+  /**
+   * Integrates one scan.
+   * @param points_world  endpoints in the tree's frame [m]; non-finite points are skipped
+   * @param origin        sensor origin in the same frame [m]
+   * @param tree          must have the configured resolution; its own sensor model is used
+   * @throws std::invalid_argument on a resolution mismatch or a non-finite origin.
+   */
+  IntegrationStats integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
+                             octomap::OcTree& tree);
+
+  const IntegratorConfig& config() const { return config_; }
+
+private:
+  IntegratorConfig config_;
+  std::unique_ptr<VoxelMarkGrid> grid_;  // reused between scans to avoid reallocating
+};
+
+}  // namespace builder
+}  // namespace spatial_change_detection
+
+#endif  // SPATIAL_CHANGE_DETECTION_BUILDER_FAST_INTEGRATOR_H

@@ -1,0 +1,240 @@
+#include "spatial_change_detection/builder/fast_integrator.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+#include <unordered_set>
+
+#include "morton_update.h"
+#include "ray_caster.h"
+#include "voxel_marks.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+namespace
+{
+// 64 Mi one-byte cells: a 8 m cube at 2 cm. Scans spanning more use the (slower) hash map.
+constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
+
+struct Ray
+{
+  octomap::point3d end;
+  octomap::OcTreeKey key_end;
+};
+
+bool finite(const octomap::point3d& p)
+{
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeKey& k)
+{
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    (*lo)[i] = std::min((*lo)[i], k[i]);
+    (*hi)[i] = std::max((*hi)[i], k[i]);
+  }
+}
+
+/** The per-scan work, on either mark store (dense grid or hash map). */
+struct Scan
+{
+  const octomap::OcTree& tree;
+  octomap::point3d origin;
+  octomap::OcTreeKey key_origin;
+  double max_range;  // < 0: unlimited
+  KeyBox crop;
+  std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
+  std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
+  std::vector<Ray> rays;                      // deduplicated rays to cast
+  std::vector<octomap::OcTreeKey> occupied;
+  std::vector<std::uint64_t> touched;         // endpoint marks set while deduplicating
+
+  Ray cutRay(const octomap::point3d& endpoint) const
+  {
+    const octomap::point3d direction = (endpoint - origin).normalized();
+    Ray r;
+    r.end = origin + direction * float(max_range);
+    r.key_end = tree.coordToKey(r.end);
+    return r;
+  }
+
+  /** Deduplicates endpoints and cut rays; marks occupied voxels. Single-threaded. */
+  template <class Marks>
+  void dedupe(Marks& marks)
+  {
+    for (const octomap::OcTreeKey& k : near_keys)
+    {
+      const auto i = marks.index(k);
+      if (marks.setBits(i, kMarkEndpointSeen) & kMarkEndpointSeen)
+        continue;
+      touched.push_back(i);
+      // Like insertPointCloud(discretize = true): the ray goes to the voxel centre.
+      const octomap::point3d centre = tree.keyToCoord(k);
+      if (max_range < 0. || (centre - origin).norm() <= max_range)
+      {
+        if (crop.contains(k))
+        {
+          marks.setBits(i, kMarkOccupied);
+          occupied.push_back(k);
+        }
+        rays.push_back({ centre, k });
+      }
+      else
+        rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
+    }
+    // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
+    std::unordered_set<std::uint64_t> far_seen;
+    for (const octomap::OcTreeKey& k : far_keys)
+      if (far_seen.insert(packKey(k)).second)
+        rays.push_back(cutRay(tree.keyToCoord(k)));
+  }
+
+  /** Casts rays[first], rays[first + stride], ...; appends newly free voxels (packed keys). */
+  template <class Marks>
+  void cast(Marks& marks, std::size_t first, std::size_t stride, std::vector<std::uint64_t>* free_keys) const
+  {
+    for (std::size_t r = first; r < rays.size(); r += stride)
+      castRay(tree, origin, key_origin, rays[r].end, rays[r].key_end, crop, [&](const octomap::OcTreeKey& k) {
+        if (marks.contains(k) && marks.markFree(marks.index(k)))
+          free_keys->push_back(packKey(k));
+      });
+  }
+};
+
+/** Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks. */
+template <class Marks>
+std::vector<std::vector<std::uint64_t>> castAll(const Scan& scan, Marks& marks, int n)
+{
+  std::vector<std::vector<std::uint64_t>> free_keys(n);
+  std::vector<std::thread> threads;
+  for (int t = 1; t < n; ++t)
+    threads.emplace_back([&, t] { scan.cast(marks, t, n, &free_keys[t]); });
+  scan.cast(marks, 0, n, &free_keys[0]);
+  for (std::thread& t : threads)
+    t.join();
+  return free_keys;
+}
+
+/** Builds the sorted update codes and leaves the marks all zero again. */
+template <class Marks>
+std::vector<std::uint64_t> collectCodes(Scan& scan, Marks& marks, const std::vector<std::vector<std::uint64_t>>& free,
+                                        IntegrationStats* stats)
+{
+  std::vector<std::uint64_t> codes;
+  std::size_t n_free = 0;
+  for (const auto& f : free)
+    n_free += f.size();
+  codes.reserve(n_free + scan.occupied.size());
+  for (const auto& f : free)
+    for (std::uint64_t p : f)
+    {
+      const octomap::OcTreeKey k = unpackKey(p);
+      codes.push_back(updateCode(k, false));
+      marks.clear(marks.index(k));
+    }
+  for (const octomap::OcTreeKey& k : scan.occupied)
+    codes.push_back(updateCode(k, true));
+  for (auto i : scan.touched)
+    marks.clear(i);
+  stats->free_updates = n_free;
+  stats->occupied_updates = scan.occupied.size();
+  std::vector<std::uint64_t> scratch;
+  sortCodes(&codes, &scratch);
+  return codes;
+}
+
+template <class Marks>
+std::vector<std::uint64_t> runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats)
+{
+  scan.dedupe(marks);
+  stats->unique_endpoints = scan.rays.size();
+  const auto free = castAll(scan, marks, threads);
+  return collectCodes(scan, marks, free, stats);
+}
+}  // namespace
+
+FastIntegrator::FastIntegrator(const IntegratorConfig& config) : config_(config), grid_(new VoxelMarkGrid)
+{
+  config_.validate();
+}
+
+FastIntegrator::~FastIntegrator() = default;
+
+std::unique_ptr<octomap::OcTree> FastIntegrator::makeTree() const
+{
+  auto tree = std::make_unique<octomap::OcTree>(config_.resolution_m);
+  applySensorModel(*tree);
+  return tree;
+}
+
+void FastIntegrator::applySensorModel(octomap::OcTree& tree) const
+{
+  tree.setProbHit(config_.sensor_model.prob_hit);
+  tree.setProbMiss(config_.sensor_model.prob_miss);
+  tree.setClampingThresMin(config_.sensor_model.clamp_min);
+  tree.setClampingThresMax(config_.sensor_model.clamp_max);
+}
+
+IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
+                                           octomap::OcTree& tree)
+{
+  if (std::fabs(tree.getResolution() - config_.resolution_m) > 1e-9)
+    throw std::invalid_argument("FastIntegrator: tree resolution " + std::to_string(tree.getResolution()) +
+                                " m differs from the configured " + std::to_string(config_.resolution_m) + " m");
+  Scan scan{ tree, origin, {}, config_.sensor_model.max_range_m, {}, {}, {}, {}, {}, {} };
+  if (!finite(origin) || !tree.coordToKeyChecked(origin, scan.key_origin))
+    throw std::invalid_argument("FastIntegrator: sensor origin is not finite or outside the tree's range");
+
+  octomap::OcTreeKey crop_lo(0, 0, 0), crop_hi(0xffff, 0xffff, 0xffff);
+  if (config_.crop && !(tree.coordToKeyChecked(config_.crop->min, crop_lo) &&
+                        tree.coordToKeyChecked(config_.crop->max, crop_hi)))
+    throw std::invalid_argument("FastIntegrator: crop box is outside the tree's coordinate range");
+  scan.crop = KeyBox::fromKeys(tree, crop_lo, crop_hi);
+
+  IntegrationStats stats;
+  stats.input_points = points_world.size();
+  // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
+  const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
+  octomap::OcTreeKey lo = scan.key_origin, hi = scan.key_origin;
+  scan.near_keys.reserve(points_world.size());
+  for (const octomap::point3d& p : points_world)
+  {
+    octomap::OcTreeKey k;
+    if (!finite(p) || !tree.coordToKeyChecked(p, k))
+    {
+      ++stats.skipped_points;
+      continue;
+    }
+    bool near = true;
+    for (unsigned i = 0; i < 3; ++i)
+      near = near && std::labs(long(k[i]) - long(scan.key_origin[i])) <= reach;
+    if (near)
+    {
+      scan.near_keys.push_back(k);
+      grow(&lo, &hi, k);
+    }
+    else
+    {
+      // Only the cut end (within max_range) needs to be inside the grid.
+      scan.far_keys.push_back(k);
+      grow(&lo, &hi, scan.cutRay(tree.keyToCoord(k)).key_end);
+    }
+  }
+
+  std::vector<std::uint64_t> codes;
+  if (grid_->reset(lo, hi, kMaxGridCells))
+    codes = runScan(scan, *grid_, config_.num_threads, &stats);
+  else
+  {
+    VoxelMarkMap map;  // not thread-safe: one thread
+    codes = runScan(scan, map, 1, &stats);
+  }
+  applySortedUpdates(tree, codes);
+  return stats;
+}
+
+}  // namespace builder
+}  // namespace spatial_change_detection

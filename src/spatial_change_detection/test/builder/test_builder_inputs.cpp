@@ -1,0 +1,172 @@
+// Inputs of the builder core: depth images, searchable-space files, parameters vs config/builder.yaml.
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "spatial_change_detection/builder/builder_params.h"
+#include "spatial_change_detection/builder/depth_to_points.h"
+#include "spatial_change_detection/builder/octree_file.h"
+#include "spatial_change_detection/builder/searchable_space.h"
+
+namespace sb = spatial_change_detection::builder;
+
+namespace
+{
+sb::PinholeIntrinsics qvga()
+{
+  sb::PinholeIntrinsics k;
+  k.width = 320;
+  k.height = 240;
+  k.fx = k.fy = 285.;
+  k.cx = 159.5;
+  k.cy = 119.5;
+  return k;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text)
+{
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+/** Serves values from a YAML file (nested maps flattened to "a/b") and records every name asked. */
+class YamlSource : public sb::ParamSource
+{
+public:
+  explicit YamlSource(const std::string& path) { flatten(YAML::LoadFile(path), ""); }
+  double getDouble(const std::string& n, double f) override { return get<double>(n, f); }
+  int getInt(const std::string& n, int f) override { return get<int>(n, f); }
+  bool getBool(const std::string& n, bool f) override { return get<bool>(n, f); }
+  std::string getString(const std::string& n, const std::string& f) override { return get<std::string>(n, f); }
+  std::vector<double> getDoubleList(const std::string& n, const std::vector<double>& f) override
+  {
+    return get<std::vector<double>>(n, f);
+  }
+  std::set<std::string> asked, present;
+
+private:
+  void flatten(const YAML::Node& node, const std::string& prefix)
+  {
+    for (const auto& kv : node)
+    {
+      const std::string name = prefix + kv.first.as<std::string>();
+      if (kv.second.IsMap())
+        flatten(kv.second, name + "/");
+      else
+      {
+        values_[name] = kv.second;
+        present.insert(name);
+      }
+    }
+  }
+  template <class T>
+  T get(const std::string& name, const T& fallback)
+  {
+    asked.insert(name);
+    auto it = values_.find(name);
+    return it == values_.end() ? fallback : it->second.template as<T>();
+  }
+  std::map<std::string, YAML::Node> values_;
+};
+}  // namespace
+
+TEST(DepthToPoints, FlatImageGivesPinholeRaysAndSkipsZeros)
+{
+  const sb::PinholeIntrinsics k = qvga();
+  std::vector<std::uint16_t> img(k.width * k.height, 1500);
+  img[0] = 0;  // no return
+  octomap::Pointcloud pc;
+  sb::depthMmToPoints(img.data(), k.width * 2, k, 1, &pc);
+  ASSERT_EQ(pc.size(), img.size() - 1);
+  const octomap::point3d& p = pc[0];  // pixel (1, 0)
+  EXPECT_FLOAT_EQ(p.z(), 1.5f);
+  EXPECT_NEAR(p.x(), (1 - k.cx) / k.fx * 1.5, 1e-5);
+  EXPECT_NEAR(p.y(), (0 - k.cy) / k.fy * 1.5, 1e-5);
+  sb::depthMmToPoints(img.data(), k.width * 2, k, 4, &pc);
+  EXPECT_EQ(pc.size(), std::size_t(80 * 60 - 1));
+}
+
+TEST(DepthToPoints, FloatDepthSkipsNanAndRejectsBadIntrinsics)
+{
+  sb::PinholeIntrinsics k = qvga();
+  std::vector<float> img(k.width * k.height, 2.f);
+  img[5] = std::numeric_limits<float>::quiet_NaN();
+  img[6] = -1.f;
+  octomap::Pointcloud pc;
+  sb::depthMToPoints(img.data(), k.width * 4, k, 1, &pc);
+  EXPECT_EQ(pc.size(), img.size() - 2);
+  EXPECT_THROW(sb::depthMToPoints(img.data(), k.width * 2, k, 1, &pc), std::invalid_argument) << "short step";
+  k.fx = 0.;
+  EXPECT_THROW(sb::depthMToPoints(img.data(), k.width * 4, k, 1, &pc), std::invalid_argument) << "K all zero";
+}
+
+TEST(SearchableSpace, LoadsTheSharedFormatAndRejectsBadBoxes)
+{
+  const sb::SearchableSpace s =
+      sb::loadSearchableSpace(writeTemp("ss_ok.yaml", "frame_id: world\nmin: [0, -1, 0.1]\nmax: [2, 1, 1.5]\n"));
+  EXPECT_EQ(s.frame_id, "world");
+  EXPECT_FLOAT_EQ(s.box.min.y(), -1.f);
+  EXPECT_FLOAT_EQ(s.box.max.z(), 1.5f);
+  EXPECT_THROW(sb::loadSearchableSpace(writeTemp("ss_bad.yaml", "min: [0, 0, 0]\nmax: [1, -1, 1]\n")),
+               std::runtime_error);
+  EXPECT_THROW(sb::loadSearchableSpace(writeTemp("ss_short.yaml", "min: [0, 0]\nmax: [1, 1, 1]\n")),
+               std::runtime_error);
+  EXPECT_THROW(sb::loadSearchableSpace("/nonexistent/ss.yaml"), std::runtime_error);
+}
+
+TEST(BuilderParams, ConfigFileListsExactlyTheParametersTheNodeReads)
+{
+  YamlSource src(std::string(SCD_PACKAGE_DIR) + "/config/builder.yaml");
+  const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
+  EXPECT_EQ(src.present, src.asked) << "config/builder.yaml and readBuilderNodeConfig disagree";
+  const sb::BuilderNodeConfig defaults;
+  EXPECT_EQ(c.frame_id, defaults.frame_id);
+  EXPECT_DOUBLE_EQ(c.integrator.resolution_m, defaults.integrator.resolution_m);
+  EXPECT_DOUBLE_EQ(c.integrator.sensor_model.prob_hit, defaults.integrator.sensor_model.prob_hit);
+  EXPECT_FALSE(c.integrator.crop.has_value());
+}
+
+TEST(BuilderParams, SearchableSpaceFileBecomesTheCropBoxAndFramesMustMatch)
+{
+  const std::string yaml = writeTemp("params.yaml", "searchable_space_file: " +
+                                                        writeTemp("ss.yaml", "frame_id: world\nmin: [0, 0, 0]\n"
+                                                                             "max: [1, 2, 3]\n") +
+                                                        "\n");
+  YamlSource src(yaml);
+  const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
+  ASSERT_TRUE(c.integrator.crop.has_value());
+  EXPECT_FLOAT_EQ(c.integrator.crop->max.z(), 3.f);
+  YamlSource other(writeTemp("params_map.yaml", "frame_id: map\nsearchable_space_file: " +
+                                                    writeTemp("ss2.yaml", "frame_id: world\nmin: [0, 0, 0]\n"
+                                                                          "max: [1, 2, 3]\n") +
+                                                    "\n"));
+  EXPECT_THROW(sb::readBuilderNodeConfig(other), std::invalid_argument);
+  YamlSource half(writeTemp("params_half.yaml", "searchable_space:\n  min: [0, 0, 0]\n  max: []\n"));
+  EXPECT_THROW(sb::readBuilderNodeConfig(half), std::invalid_argument);
+}
+
+TEST(OctreeFile, SavesByExtensionAndRejectsOthers)
+{
+  octomap::OcTree tree(0.1);
+  tree.updateNode(octomap::point3d(1, 2, 3), true);
+  const std::string bt = testing::TempDir() + "t.bt", ot = testing::TempDir() + "t.ot";
+  ASSERT_TRUE(sb::saveOctree(tree, bt));
+  ASSERT_TRUE(sb::saveOctree(tree, ot));
+  octomap::OcTree back(0.1);
+  ASSERT_TRUE(back.readBinary(bt));
+  EXPECT_TRUE(back.isNodeOccupied(back.search(1, 2, 3)));
+  std::unique_ptr<octomap::AbstractOcTree> full(octomap::AbstractOcTree::read(ot));
+  ASSERT_NE(full, nullptr);
+  EXPECT_EQ(full->getTreeType(), "OcTree");
+  std::string error;
+  EXPECT_FALSE(sb::saveOctree(tree, testing::TempDir() + "t.pcd", &error));
+  EXPECT_NE(error.find(".bt"), std::string::npos);
+  EXPECT_FALSE(sb::saveOctree(tree, "/nonexistent/dir/t.bt", &error));
+}
