@@ -10,5 +10,5 @@ catkin_install_python(PROGRAMS scripts/make_scenario
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  # add_rostest(test/playback.test)
+  add_rostest(test/playback.test)
 endif()

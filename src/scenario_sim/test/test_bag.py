@@ -74,6 +74,15 @@ def test_bag_has_the_openni2_topics_and_types(recording):
     assert {t: i.msg_type for t, i in info.items()} == EXPECTED_TYPES
     assert info["/camera/depth_registered/image_raw"].message_count == 4
     assert info["/camera/rgb/image_raw"].message_count == 4
+    assert info["/tf_static"].message_count == 1
+
+
+def test_tf_static_is_recorded_latched_like_a_static_broadcaster(recording):
+    _, path = recording
+    with rosbag.Bag(str(path)) as bag:
+        (_, _, _, header), = bag.read_messages(topics=["/tf_static"],
+                                                return_connection_header=True)
+    assert header["latching"] in ("1", b"1")   # bytes when read back from the file
 
 
 def test_images_have_encodings_sizes_and_the_rgb_optical_frame(recording):

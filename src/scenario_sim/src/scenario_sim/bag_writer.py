@@ -22,9 +22,13 @@ TOPICS = {
 }
 # Bag start time [s since epoch]: fixed so that the same seed gives the same bag.
 DEFAULT_START_S = 1_700_000_000.0
-# /tf_static is written again every this many seconds of bag time: rosbag play does not latch it,
-# so a node started after the first message would otherwise never get the static transforms.
-TF_STATIC_REPEAT_S = 1.0
+
+
+def _latched_header(topic, msg):
+    """Connection header marked latching, as tf2's static broadcaster has: rosbag play then
+    re-publishes /tf_static latched, so nodes started after the first message still get it."""
+    return {"topic": topic, "type": msg._type, "md5sum": msg._md5sum,
+            "message_definition": msg._full_text, "latching": "1", "callerid": "/scenario_sim"}
 
 
 def transform_msg(parent, child, t, stamp):
@@ -76,14 +80,14 @@ def write_bag(path, scenario, progress=None, start_s=DEFAULT_START_S):
     frame_id = robot.rgb_optical
     static = robot.static_transforms()
     frame_set = set(scenario.frame_indices)
-    next_static = 0.0
     count = 0
     with rosbag.Bag(path, "w") as bag:
         for k, sample in enumerate(scenario.samples):
             stamp = rospy.Time.from_sec(start_s + sample.t_s)
-            if sample.t_s >= next_static:
-                bag.write(TOPICS["tf_static"], _tf_message(static, stamp), stamp)
-                next_static += TF_STATIC_REPEAT_S
+            if k == 0:
+                msg = _tf_message(static, stamp)
+                bag.write(TOPICS["tf_static"], msg, stamp,
+                          connection_header=_latched_header(TOPICS["tf_static"], msg))
             moving = [(robot.world, robot.base, sample.world_from_base),
                       (robot.arm_base, robot.ee, sample.arm_base_from_ee)]
             bag.write(TOPICS["tf"], _tf_message(moving, stamp), stamp)
