@@ -24,6 +24,7 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs
 )
 find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_message_files(FILES Inconsistency.msg InconsistencyArray.msg)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)

@@ -2,9 +2,17 @@
 
 # ROS-free core: octree I/O, comparison, clustering, regions (no ros/ includes, no catkin libs).
 add_library(scd_core
+  src/algorithm_fast.cpp
+  src/algorithm_thesis.cpp
+  src/bounding_box.cpp
+  src/cell.cpp
+  src/clusters.cpp
+  src/detection.cpp
+  src/detector_config.cpp
   src/octree_io.cpp
+  src/regions_io.cpp
 )
-target_link_libraries(scd_core ${OCTOMAP_LIBRARIES})
+target_link_libraries(scd_core ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 # octomap_compat_msgs::Octomap <-> liboctomap trees (used by the detector and the octree builder).
 add_library(scd_ros_conversions src/octomap_conversions.cpp)
@@ -29,4 +37,12 @@ if(CATKIN_ENABLE_TESTING)
 
   scd_add_gtest(scd_test_octomap_conversions test/test_octomap_conversions.cpp)
   target_link_libraries(scd_test_octomap_conversions scd_ros_conversions)
+
+  scd_add_gtest(scd_test_core
+    test/test_core_io.cpp
+    test/test_detection_octree.cpp
+    test/test_detection_regions.cpp
+    test/test_fast_vs_thesis.cpp
+  )
+  target_link_libraries(scd_test_core scd_core)
 endif()

@@ -1,0 +1,57 @@
+/**
+ * @file algorithm.h
+ * @brief The two interchangeable implementations of the expensive steps (overlap counting and
+ *        clustering): `thesis` (the dissertation as written) and `fast`. ROS-free.
+ */
+#ifndef SPATIAL_CHANGE_DETECTION_ALGORITHM_H
+#define SPATIAL_CHANGE_DETECTION_ALGORITHM_H
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "spatial_change_detection/cell.h"
+#include "spatial_change_detection/detector_config.h"
+
+namespace spatial_change_detection
+{
+/// Leaves of one tree overlapping a query box: how many exist (known) and how many are occupied.
+struct OverlapCount
+{
+  std::size_t known = 0;
+  std::size_t occupied = 0;
+};
+
+class DetectionAlgorithm
+{
+public:
+  virtual ~DetectionAlgorithm() = default;
+  virtual Algorithm kind() const = 0;
+
+  /**
+   * For each query cell (on `other`'s grid: same resolution), the leaves of `other` whose boxes
+   * overlap it, whatever their sizes (one coarser leaf, or all finer leaves inside).
+   */
+  virtual std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries,
+                                                  const octomap::OcTree& other) const = 0;
+
+  /// For each box (any size, not grid-aligned), the leaves of `tree` overlapping it.
+  virtual std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes,
+                                                 const octomap::OcTree& tree) const = 0;
+
+  /**
+   * Connected components of the cells (pairwise disjoint, one grid of this resolution [m]) under
+   * the neighbour rule (touch or overlap on every axis). Each component lists indices into cells.
+   */
+  virtual std::vector<std::vector<std::size_t>> cluster(const std::vector<Cell>& cells, double resolution) const = 0;
+};
+
+std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm();
+std::unique_ptr<DetectionAlgorithm> makeThesisAlgorithm();
+std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm);
+
+}  // namespace spatial_change_detection
+
+#endif  // SPATIAL_CHANGE_DETECTION_ALGORITHM_H

@@ -1,0 +1,71 @@
+/**
+ * @file cell.h
+ * @brief Octree cells (leaves, or parts of leaves clipped to a box) addressed on the key grid,
+ *        and the traversals both algorithms share. ROS-free.
+ */
+#ifndef SPATIAL_CHANGE_DETECTION_CELL_H
+#define SPATIAL_CHANGE_DETECTION_CELL_H
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "spatial_change_detection/bounding_box.h"
+
+namespace spatial_change_detection
+{
+/// Depth of every liboctomap tree; finest leaves live there.
+constexpr int kMaxDepth = 16;
+
+/**
+ * An aligned cube of the octree grid: at depth d, index[i] in [0, 2^d) counts cubes of edge
+ * resolution * 2^(16-d) along axis i, starting at OctoMap's key 0. Two trees of the same
+ * resolution share this grid, so cells of different trees and sizes either nest or are disjoint.
+ */
+struct Cell
+{
+  std::array<std::uint32_t, 3> index{ { 0, 0, 0 } };
+  int depth = kMaxDepth;
+  bool occupied = false;
+
+  /// Packed (depth, index) for hashing; unique per cube.
+  std::uint64_t id() const;
+  /// The cube in metres for a tree of this resolution [m].
+  BoundingBox box(double resolution) const;
+  /// Edge length [m].
+  double size(double resolution) const;
+  /// Key of the cube's lowest finest voxel.
+  octomap::OcTreeKey minKey() const;
+  /// One of the 8 children (child bit 0: +x, 1: +y, 2: +z); requires depth < kMaxDepth.
+  Cell child(int pos) const;
+};
+
+/// Total order used for deterministic output: depth, then z, y, x index.
+bool operator<(const Cell& a, const Cell& b);
+bool operator==(const Cell& a, const Cell& b);
+
+using CellVisitor = std::function<void(const Cell&)>;
+
+/**
+ * Visits every leaf of `tree` (free and occupied) whose box overlaps `clip`, or every leaf if
+ * clip is null, descending only into nodes that overlap. Leaves are reported whole.
+ */
+void forEachLeaf(const octomap::OcTree& tree, const BoundingBox* clip, const CellVisitor& visit);
+
+/**
+ * Cuts a cell to a box: the cell itself if inside, nothing if disjoint, else its children
+ * recursively; a finest voxel straddling the boundary is kept if its centre is inside.
+ * Output cells keep the input's occupancy.
+ */
+void clipCell(const Cell& cell, const BoundingBox& clip, double resolution, std::vector<Cell>* out);
+
+/**
+ * The occupied leaves of `tree` overlapping `clip` (all if null), clipped to it, sorted.
+ */
+std::vector<Cell> occupiedCells(const octomap::OcTree& tree, const BoundingBox* clip);
+
+}  // namespace spatial_change_detection
+
+#endif  // SPATIAL_CHANGE_DETECTION_CELL_H

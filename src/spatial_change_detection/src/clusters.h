@@ -1,0 +1,24 @@
+// Internal: turning groups of cells into reported clusters (statistics, filter, order).
+#ifndef SPATIAL_CHANGE_DETECTION_SRC_CLUSTERS_H
+#define SPATIAL_CHANGE_DETECTION_SRC_CLUSTERS_H
+
+#include <vector>
+
+#include "spatial_change_detection/algorithm.h"
+#include "spatial_change_detection/detection.h"
+
+namespace spatial_change_detection
+{
+/// Cluster from cells (sorted here so that sums, hence results, do not depend on the algorithm).
+Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution);
+
+/// Clusters `cells` with `algorithm`, keeps those with volume >= volume_threshold_m3, appends to out.
+void clusterAndFilter(const DetectionAlgorithm& algorithm, Kind kind, const std::vector<Cell>& cells,
+                      double resolution, double volume_threshold_m3, std::vector<Cluster>* out);
+
+/// Exceeding first, then missing; by volume (largest first), then centre x, y, z, then region id.
+void sortClusters(std::vector<Cluster>* clusters);
+
+}  // namespace spatial_change_detection
+
+#endif

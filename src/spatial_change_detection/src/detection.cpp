@@ -1,0 +1,179 @@
+#include "spatial_change_detection/detection.h"
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "clusters.h"
+
+namespace spatial_change_detection
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string checkResolutions(const octomap::OcTree& model, const octomap::OcTree& target)
+{
+  const double a = model.getResolution(), b = target.getResolution();
+  if (std::abs(a - b) <= 1e-9 * std::max(a, b))
+    return "";
+  std::ostringstream text;
+  text << "resolution mismatch: model " << a << " m, target " << b
+       << " m (both octrees must be built with the same resolution)";
+  return text.str();
+}
+
+/// The occupied cells of `tree` (cut to the searchable box) that the other tree contradicts.
+std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const octomap::OcTree& tree,
+                                    const octomap::OcTree& other, const BoundingBox* clip, double ratio)
+{
+  const std::vector<Cell> occupied = occupiedCells(tree, clip);
+  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other);
+  std::vector<Cell> inconsistent;
+  for (std::size_t i = 0; i < occupied.size(); ++i)
+  {
+    const OverlapCount& count = counts[i];
+    // known == 0: the other tree never observed this space, so it is no evidence either way.
+    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio)
+      inconsistent.push_back(occupied[i]);
+  }
+  return inconsistent;
+}
+
+Cluster regionCluster(const Region& region, const BoundingBox& box, std::size_t known)
+{
+  Cluster cluster;
+  cluster.kind = Kind::Missing;
+  cluster.volume_m3 = box.volume();
+  cluster.center = box.center();
+  cluster.min = box.min();
+  cluster.max = box.max();
+  cluster.cell_count = known;
+  cluster.region_id = region.id;
+  cluster.region_name = region.name;
+  return cluster;
+}
+
+bool validId(const std::string& id)
+{
+  if (id.empty())
+    return false;
+  for (char c : id)
+  {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+std::string toString(Kind kind)
+{
+  return kind == Kind::Missing ? "missing" : "exceeding";
+}
+
+std::string validateRegion(const Region& region)
+{
+  if (!validId(region.id))
+    return "region id '" + region.id + "' must be non-empty and use only [a-zA-Z0-9_]";
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(region.box.center()[i]))
+      return "region '" + region.id + "': center must be finite";
+    if (!std::isfinite(region.box.size()[i]) || !(region.box.size()[i] > 0.0))
+      return "region '" + region.id + "': size must be finite and > 0 on every axis";
+  }
+  return "";
+}
+
+DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
+                                    const DetectorConfig& config)
+{
+  const Clock::time_point start = Clock::now();
+  DetectionResult result;
+  result.error = config.validate();
+  if (result.error.empty())
+    result.error = checkResolutions(model, target);
+  if (!result.ok())
+    return result;
+  const auto algorithm = makeAlgorithm(config.algorithm);
+  const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
+  const auto exceeding = contradictedCells(*algorithm, target, model, clip, config.exceeding_ratio);
+  const auto missing = contradictedCells(*algorithm, model, target, clip, config.missing_ratio);
+  result.timing.compare_s = secondsSince(start);
+
+  const Clock::time_point cluster_start = Clock::now();
+  const double resolution = target.getResolution();
+  clusterAndFilter(*algorithm, Kind::Exceeding, exceeding, resolution, config.volume_threshold_m3, &result.clusters);
+  clusterAndFilter(*algorithm, Kind::Missing, missing, resolution, config.volume_threshold_m3, &result.clusters);
+  sortClusters(&result.clusters);
+  result.timing.cluster_s = secondsSince(cluster_start);
+  result.timing.total_s = secondsSince(start);
+  return result;
+}
+
+DetectionResult detectRegionChanges(const std::vector<Region>& regions, const octomap::OcTree& target,
+                                    const DetectorConfig& config)
+{
+  const Clock::time_point start = Clock::now();
+  DetectionResult result;
+  result.error = config.validate();
+  for (std::size_t i = 0; i < regions.size() && result.ok(); ++i)
+    result.error = validateRegion(regions[i]);
+  if (!result.ok())
+    return result;
+  const auto algorithm = makeAlgorithm(config.algorithm);
+  // Each region is cut to the searchable box; a region wholly outside it is not checked.
+  std::vector<const Region*> checked;
+  std::vector<BoundingBox> boxes;
+  for (const Region& region : regions)
+  {
+    BoundingBox box = region.box;
+    if (config.searchable && !region.box.intersection(config.searchable->box, &box))
+      continue;
+    checked.push_back(&region);
+    boxes.push_back(box);
+  }
+  const std::vector<OverlapCount> counts = algorithm->countInBoxes(boxes, target);
+  result.timing.compare_s = secondsSince(start);
+
+  const Clock::time_point cluster_start = Clock::now();
+  const double resolution = target.getResolution();
+  for (std::size_t i = 0; i < checked.size(); ++i)
+  {
+    const OverlapCount& count = counts[i];
+    if (count.known == 0)
+      continue;  // never observed: no evidence
+    const double ratio = static_cast<double>(count.occupied) / count.known;
+    const Region& region = *checked[i];
+    if (region.box.state() == BoxState::Free && ratio > config.exceeding_ratio)
+    {
+      std::vector<Cluster> found;
+      clusterAndFilter(*algorithm, Kind::Exceeding, occupiedCells(target, &boxes[i]), resolution,
+                       config.volume_threshold_m3, &found);
+      for (Cluster& cluster : found)
+      {
+        cluster.region_id = region.id;
+        cluster.region_name = region.name;
+        result.clusters.push_back(std::move(cluster));
+      }
+    }
+    else if (region.box.state() == BoxState::Occupied && ratio < config.missing_ratio &&
+             boxes[i].volume() >= config.volume_threshold_m3)
+    {
+      result.clusters.push_back(regionCluster(region, boxes[i], count.known));
+    }
+  }
+  sortClusters(&result.clusters);
+  result.timing.cluster_s = secondsSince(cluster_start);
+  result.timing.total_s = secondsSince(start);
+  return result;
+}
+
+}  // namespace spatial_change_detection

@@ -1,0 +1,61 @@
+#include "spatial_change_detection/detector_config.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace spatial_change_detection
+{
+namespace
+{
+bool isRatio(double value)
+{
+  return std::isfinite(value) && value >= 0.0 && value <= 1.0;
+}
+
+std::string validateBox(const BoundingBox& box)
+{
+  const Vec3 lo = box.min(), hi = box.max();
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!std::isfinite(lo[i]) || !std::isfinite(hi[i]) || !(lo[i] < hi[i]))
+    {
+      std::ostringstream text;
+      text << "searchable box needs finite min < max on every axis; axis " << "xyz"[i] << " has [" << lo[i]
+           << ", " << hi[i] << "]";
+      return text.str();
+    }
+  }
+  return "";
+}
+}  // namespace
+
+std::string toString(Algorithm algorithm)
+{
+  return algorithm == Algorithm::Thesis ? "thesis" : "fast";
+}
+
+bool parseAlgorithm(const std::string& text, Algorithm* algorithm)
+{
+  if (text == "fast")
+    *algorithm = Algorithm::Fast;
+  else if (text == "thesis")
+    *algorithm = Algorithm::Thesis;
+  else
+    return false;
+  return true;
+}
+
+std::string DetectorConfig::validate() const
+{
+  if (!isRatio(exceeding_ratio))
+    return "exceeding_ratio must be in [0, 1], got " + std::to_string(exceeding_ratio);
+  if (!isRatio(missing_ratio))
+    return "missing_ratio must be in [0, 1], got " + std::to_string(missing_ratio);
+  if (!std::isfinite(volume_threshold_m3) || volume_threshold_m3 < 0.0)
+    return "volume_threshold_m3 must be finite and >= 0, got " + std::to_string(volume_threshold_m3);
+  if (searchable)
+    return validateBox(searchable->box);
+  return "";
+}
+
+}  // namespace spatial_change_detection
