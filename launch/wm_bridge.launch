@@ -1,0 +1,29 @@
+<!-- World Model JSON bridge: spatial_change_detection inconsistencies -> JSON World Model update
+     documents on world_model_updates (std_msgs/String) and in a durable journal.
+     Example: roslaunch launch/wm_bridge.launch model:=$(pwd)/config/world_model_example.json -->
+<launch>
+  <!-- World Model JSON the updates are attributed to ("" = no attribution) -->
+  <arg name="model" default="$(dirname)/../config/world_model_example.json"/>
+  <!-- journal of update documents (JSON Lines); survives restarts, the sequence continues -->
+  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/updates.jsonl"/>
+  <!-- InconsistencyArray topic of the detector -->
+  <arg name="inconsistencies" default="inconsistencies"/>
+  <!-- topic the JSON documents are published on (for the Logistic Planner) -->
+  <arg name="updates" default="world_model_updates"/>
+  <!-- source robot named in every document -->
+  <arg name="robot_id" default="robot_1"/>
+  <!-- write new World Model version files for confirmed updates (next to the journal, models/) -->
+  <arg name="apply_updates" default="false"/>
+  <!-- all other parameters, commented -->
+  <arg name="config" default="$(find wm_json_bridge)/config/wm_bridge.yaml"/>
+
+  <node pkg="wm_json_bridge" type="wm_json_bridge_node" name="wm_json_bridge" output="screen">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="model_path" value="$(arg model)"/>
+    <param name="journal_path" value="$(arg journal)"/>
+    <param name="robot_id" value="$(arg robot_id)"/>
+    <param name="apply_updates" value="$(arg apply_updates)"/>
+    <remap from="inconsistencies" to="$(arg inconsistencies)"/>
+    <remap from="world_model_updates" to="$(arg updates)"/>
+  </node>
+</launch>

@@ -1,0 +1,25 @@
+# wm_json_bridge parameters (private, ~name). Every key is a field of
+# wm_json_bridge.config.BridgeConfig (test_config_yaml.py keeps them equal). Units in the names.
+
+# --- inputs and outputs ---------------------------------------------------------------------------
+model_path: ""                    # World Model JSON; "" = no model, documents are not attributed
+journal_path: "~/.ros/wm_json_bridge/updates.jsonl"   # durable JSON Lines journal (fsync per cycle)
+robot_id: "robot_1"               # named as the source robot in every document
+
+# --- attribution to World Model objects -------------------------------------------------------------
+object_types: [box, pallet]                # node types that can go missing or move
+container_types: [rack_level, floor_area]  # node types whose free space can hold unknown objects
+attribution_tolerance_m: 0.05     # model boxes grown by this when matching [m] (octree quantisation)
+min_overlap_fraction: 0.3         # share of a missing's bounds inside an object to name it (0..1]
+moved_max_distance_m: 1.0         # missing + exceeding farther apart than this are no "moved" pair [m]
+moved_volume_ratio_max: 3.0       # ... nor if their bounds' volumes differ by more than this factor
+
+# --- deduplication across detection cycles ------------------------------------------------------------
+dedup_distance_m: 0.15            # same inconsistency if centres within this [m] ...
+dedup_volume_ratio_max: 4.0       # ... and volumes within this factor (and same kind and region)
+dedup_max_missed_cycles: 0        # cycles it may be absent before a "cleared" document
+
+# --- applying confirmed updates to the World Model ------------------------------------------------------
+apply_updates: false              # write a new World Model version for confirmed updates
+confirm_cycles: 3                 # an update is confirmed after this many cycles seen
+versions_dir: ""                  # version files <stem>.v<N>.json; "" = "models" next to the journal
