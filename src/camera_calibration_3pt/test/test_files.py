@@ -1,0 +1,76 @@
+"""YAML files of the three phases: round trips, phase 3 CLI, clear errors."""
+import argparse
+
+import numpy as np
+import pytest
+import yaml
+
+from camera_calibration_3pt.files import CameraPoints, Calibration, FileFormatError, ToolPoints
+from camera_calibration_3pt.phase3_main import run
+from camera_calibration_3pt.solver import Pose, matrix_to_quaternion, quaternion_to_matrix, rotation_angle_deg
+
+TRUE = Pose((0.05, -0.02, 0.08), matrix_to_quaternion(quaternion_to_matrix((0.1, -0.7, 0.2, 0.6))))
+ARM = Pose((0.4, 0.1, 1.2), matrix_to_quaternion(quaternion_to_matrix((0.0, 0.9, 0.1, 0.3))))
+WORLD = [(0.5, -0.2, 0.8), (0.85, -0.18, 0.8), (0.55, 0.1, 0.8)]
+
+
+def _write_inputs(tmp_path):
+    tool, cam = str(tmp_path / "tool.yaml"), str(tmp_path / "cam.yaml")
+    ToolPoints(WORLD).save(tool)
+    camera = [tuple(TRUE.inverse_apply(ARM.inverse_apply(p))) for p in WORLD]
+    CameraPoints(camera, [ARM] * 3).save(cam)
+    return tool, cam
+
+
+def test_tool_and_camera_points_round_trip(tmp_path):
+    tool, cam = _write_inputs(tmp_path)
+    assert ToolPoints.load(tool).points == [tuple(map(float, p)) for p in WORLD]
+    loaded = CameraPoints.load(cam)
+    assert len(loaded.camera) == 3 and loaded.ee_poses[0].translation == pytest.approx(ARM.translation)
+    assert loaded.camera_frame == "camera_link"
+
+
+def test_phase3_writes_a_calibration_that_loads_back(tmp_path):
+    tool, cam = _write_inputs(tmp_path)
+    out = str(tmp_path / "calibration.yaml")
+    args = argparse.Namespace(tool_points=tool, camera_points=cam, output=out,
+                              min_point_distance_m=0.05, min_line_distance_m=0.02)
+    run(args, out=open("/dev/null", "w"))
+    loaded = Calibration.load(out)
+    assert (loaded.parent_frame, loaded.child_frame) == ("ee_link", "camera_link")
+    assert np.allclose(loaded.pose.translation, TRUE.translation, atol=1e-5)
+    assert rotation_angle_deg(loaded.pose.matrix(), TRUE.matrix()) < 0.01
+    raw = yaml.safe_load(open(out))
+    assert raw["rms_residual_mm"] < 0.01 and len(raw["residuals_mm"]) == 3
+
+
+@pytest.mark.parametrize("content,message", [
+    ("points: []\n", "non-empty list"),
+    ("points: [[0, 0]]\n", "3 finite numbers"),
+    ("- 1\n", "mapping at the top level"),
+    ("points: [[0, 0, 0\n", "not valid YAML"),
+])
+def test_bad_tool_points_file_gives_clear_error(tmp_path, content, message):
+    path = tmp_path / "bad.yaml"
+    path.write_text(content)
+    with pytest.raises(FileFormatError, match=message):
+        ToolPoints.load(str(path))
+
+
+def test_bad_calibration_file_gives_clear_error(tmp_path):
+    path = tmp_path / "calibration.yaml"
+    path.write_text("parent_frame: ee_link\nchild_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 2]\n")
+    with pytest.raises(FileFormatError, match="unit quaternion"):
+        Calibration.load(str(path))
+    path.write_text("child_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 1]\n")
+    with pytest.raises(FileFormatError, match="parent_frame"):
+        Calibration.load(str(path))
+    with pytest.raises(FileFormatError, match="cannot read"):
+        Calibration.load(str(tmp_path / "missing.yaml"))
+
+
+def test_shipped_example_calibration_loads():
+    import os
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")
+    calibration = Calibration.load(os.path.join(root, "config", "calibration_example.yaml"))
+    assert calibration.parent_frame == "ee_link"
