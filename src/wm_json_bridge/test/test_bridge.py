@@ -1,0 +1,156 @@
+"""Bridge core: dedup across cycles, document contents, restart, applying confirmed updates."""
+
+import json
+import os
+
+import pytest
+
+from wm_json_bridge.bridge import Bridge
+from wm_json_bridge.config import BridgeConfig
+from wm_json_bridge.detections import EXCEEDING, MISSING, Cycle
+from wm_json_bridge.journal import read_journal
+from wm_json_bridge.model import WorldModel
+
+from test_attribution import det
+
+GONE_B3 = det(MISSING, (0.0, -0.37, 0.95), (0.2, 0.15, 0.1), region_id="box_b3")
+NEW_L0 = det(EXCEEDING, (0.75, -0.3, 0.45), (0.1, 0.1, 0.08))
+
+
+def make(tmp_path, example_path, **kw):
+    kw.setdefault("journal_path", str(tmp_path / "j.jsonl"))
+    return Bridge(BridgeConfig(model_path=example_path, **kw))
+
+
+def cycle(t, dets, **kw):
+    return Cycle(float(t), "world", list(dets), mode="regions", source_node="/detector", **kw)
+
+
+def events(docs):
+    return [(d["event"], d["attribution"]["type"]) for d in docs]
+
+
+def test_document_carries_everything_the_planner_needs(tmp_path, example_path):
+    b = make(tmp_path, example_path, robot_id="r7")
+    docs, _ = b.process(cycle(12.5, [NEW_L0], exceeding_ratio=0.1, volume_threshold_m3=0.001))
+    d = docs[0]
+    assert (d["type"], d["event"], d["kind"], d["seq"], d["track_id"]) == (
+        "inconsistency", "detected", "exceeding", 1, 1)
+    assert d["center"] == [0.75, -0.3, 0.45] and d["volume_m3"] == pytest.approx(0.0064)
+    assert d["bounds"]["min"] == pytest.approx([0.65, -0.4, 0.37])
+    assert (d["frame_id"], d["stamp"], d["first_seen"], d["last_seen"]) == ("world", 12.5, 12.5, 12.5)
+    assert d["source"] == {"robot": "r7", "node": "/detector", "mode": "regions", "model_id": "",
+                           "target_id": "", "algorithm": ""}
+    assert d["thresholds"] == {"exceeding_ratio": 0.1, "missing_ratio": 0.0,
+                               "volume_threshold_m3": 0.001}
+    assert d["world_model"]["version"] == 0
+    json.dumps(d, allow_nan=False)
+
+
+def test_same_inconsistency_in_consecutive_cycles_is_reported_once(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    first, _ = b.process(cycle(1, [GONE_B3]))
+    jittered = det(MISSING, (0.02, -0.36, 0.95), (0.2, 0.15, 0.1), region_id="box_b3")
+    assert b.process(cycle(2, [jittered]))[0] == []
+    assert b.process(cycle(3, [GONE_B3]))[0] == []
+    cleared, _ = b.process(cycle(4, []))
+    assert events(first) == [("detected", "object_missing")]
+    assert events(cleared) == [("cleared", "object_missing")]
+    c = cleared[0]
+    assert (c["track_id"], c["first_seen"], c["last_seen"], c["cycles_seen"]) == (1, 1.0, 3.0, 3)
+
+
+def test_reappearing_after_it_disappeared_is_reported_again(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    b.process(cycle(1, [GONE_B3]))
+    b.process(cycle(2, []))
+    again, _ = b.process(cycle(3, [GONE_B3]))
+    assert events(again) == [("detected", "object_missing")] and again[0]["track_id"] == 3
+
+
+def test_missed_cycles_allowance(tmp_path, example_path):
+    b = make(tmp_path, example_path, dedup_max_missed_cycles=1)
+    b.process(cycle(1, [GONE_B3]))
+    assert b.process(cycle(2, []))[0] == []  # one miss tolerated
+    assert b.process(cycle(3, [GONE_B3]))[0] == []
+    b.process(cycle(4, []))
+    assert events(b.process(cycle(5, []))[0]) == [("cleared", "object_missing")]
+
+
+def test_different_region_or_far_centre_is_a_different_inconsistency(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    b.process(cycle(1, [NEW_L0]))
+    moved = det(EXCEEDING, (0.75 + 0.5, -0.3, 0.45), (0.1, 0.1, 0.08))
+    docs, _ = b.process(cycle(2, [moved]))
+    assert sorted(d["event"] for d in docs) == ["cleared", "detected"]
+
+
+def test_bad_detections_are_dropped_with_a_warning(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    nan = det(EXCEEDING, (float("nan"), 0, 0))
+    docs, warnings = b.process(cycle(1, [nan, NEW_L0]))
+    assert len(docs) == 1 and "non-finite" in warnings[0]
+
+
+def test_restart_keeps_live_inconsistencies_and_the_sequence(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    b.process(cycle(1, [GONE_B3, NEW_L0]))
+    b.close()
+    b2 = make(tmp_path, example_path)
+    assert b2.process(cycle(2, [GONE_B3, NEW_L0]))[0] == []  # not re-reported after restart
+    docs, _ = b2.process(cycle(3, [NEW_L0]))
+    assert events(docs) == [("cleared", "object_missing")] and docs[0]["seq"] == 3
+
+
+def test_works_without_a_model(tmp_path):
+    b = Bridge(BridgeConfig(journal_path=str(tmp_path / "j.jsonl")))
+    docs, _ = b.process(cycle(1, [GONE_B3]))
+    assert docs[0]["attribution"]["type"] == "unattributed" and docs[0]["world_model"] is None
+
+
+def test_confirmed_updates_write_a_new_model_version(tmp_path, example_path):
+    b = make(tmp_path, example_path, apply_updates=True, confirm_cycles=2)
+    b.process(cycle(1, [GONE_B3, NEW_L0]))
+    docs, _ = b.process(cycle(2, [GONE_B3, NEW_L0]))
+    assert [d["type"] for d in docs] == ["model_version"]
+    v = docs[0]
+    assert v["version"] == 1 and os.path.basename(v["path"]) == "world_model_example.v1.json"
+    assert {a["action"] for a in v["applied"]} == {"remove", "add"}
+    new = WorldModel.load(v["path"])
+    assert "box_b3" not in new.nodes and "unknown_2" in new.nodes
+    assert new.nodes["unknown_2"].parent == "rack_r1_l0"
+    assert new.world_aabb("unknown_2").center == pytest.approx(NEW_L0.center)
+    assert b.process(cycle(3, [GONE_B3, NEW_L0]))[0] == []  # applied once only
+    assert "box_b3" in WorldModel.load(example_path).nodes  # the original stays
+
+
+def test_restart_continues_from_the_newest_version(tmp_path, example_path):
+    b = make(tmp_path, example_path, apply_updates=True, confirm_cycles=1)
+    b.process(cycle(1, [GONE_B3]))
+    b.close()
+    b2 = make(tmp_path, example_path, apply_updates=True, confirm_cycles=1)
+    assert b2.model.version == 1 and "box_b3" not in b2.model.nodes
+    assert b2.startup_docs == []
+    assert b2.process(cycle(2, [GONE_B3]))[0] == []  # not applied again
+
+
+def test_a_version_file_without_its_journal_record_gets_one_on_restart(tmp_path, example_path):
+    b = make(tmp_path, example_path, apply_updates=True, confirm_cycles=1)
+    b.process(cycle(1, [GONE_B3]))
+    b.close()
+    journal = tmp_path / "j.jsonl"
+    lines = journal.read_bytes().split(b"\n")
+    journal.write_bytes(b"\n".join(lines[:-2]) + b"\n")  # crash before the version record
+    b2 = make(tmp_path, example_path, apply_updates=True, confirm_cycles=1)
+    assert [d["type"] for d in b2.startup_docs] == ["model_version"]
+    seqs = [r["seq"] for r in read_journal(str(journal)).records]
+    assert seqs == [1, 2]
+
+
+def test_moved_object_is_moved_in_the_next_version(tmp_path, example_path):
+    b = make(tmp_path, example_path, apply_updates=True, confirm_cycles=1)
+    there = det(EXCEEDING, (0.6, -0.37, 0.95), (0.2, 0.15, 0.1))
+    docs, _ = b.process(cycle(1, [GONE_B3, there]))
+    assert docs[-1]["applied"][0]["action"] == "move"
+    moved = WorldModel.load(docs[-1]["path"]).world_aabb("box_b3").center
+    assert moved[0] == pytest.approx(0.6)
