@@ -19,10 +19,20 @@ add_library(scd_ros_conversions src/octomap_conversions.cpp)
 add_dependencies(scd_ros_conversions ${catkin_EXPORTED_TARGETS})
 target_link_libraries(scd_ros_conversions scd_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
 
-install(TARGETS scd_core scd_ros_conversions
+# Offline CLI: rosrun spatial_change_detection detect --model M.bt --target T.bt --json out.json
+add_executable(scd_detect
+  src/cli/cli_options.cpp
+  src/cli/detect_app.cpp
+  src/cli/detect_main.cpp
+  src/cli/result_json.cpp
+)
+set_target_properties(scd_detect PROPERTIES OUTPUT_NAME detect)
+target_link_libraries(scd_detect scd_core)
+
+install(TARGETS scd_core scd_ros_conversions scd_detect
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}

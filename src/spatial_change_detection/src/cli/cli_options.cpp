@@ -1,0 +1,104 @@
+#include "cli_options.h"
+
+#include <cstdlib>
+#include <map>
+
+namespace spatial_change_detection
+{
+namespace
+{
+bool parseDouble(const std::string& text, double* value)
+{
+  char* end = nullptr;
+  *value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end && *end == '\0';
+}
+
+bool applyValue(const std::string& flag, const std::string& value, CliOptions* o, std::string* error)
+{
+  const std::map<std::string, std::string*> paths = {
+    { "--model", &o->model_path },         { "--target", &o->target_path }, { "--regions", &o->regions_path },
+    { "--searchable", &o->searchable_path }, { "--json", &o->json_path },
+  };
+  const std::map<std::string, double*> numbers = {
+    { "--exceeding-ratio", &o->config.exceeding_ratio },
+    { "--missing-ratio", &o->config.missing_ratio },
+    { "--volume-threshold", &o->config.volume_threshold_m3 },
+  };
+  if (paths.count(flag))
+  {
+    *paths.at(flag) = value;
+    return true;
+  }
+  if (numbers.count(flag))
+  {
+    if (parseDouble(value, numbers.at(flag)))
+      return true;
+    *error = flag + " needs a number, got '" + value + "'";
+    return false;
+  }
+  if (flag == "--algorithm")
+  {
+    if (parseAlgorithm(value, &o->config.algorithm))
+      return true;
+    *error = "--algorithm must be fast or thesis, got '" + value + "'";
+    return false;
+  }
+  if (flag == "--repeat")
+  {
+    o->repeat = std::atoi(value.c_str());
+    if (o->repeat >= 1)
+      return true;
+    *error = "--repeat needs an integer >= 1";
+    return false;
+  }
+  *error = "unknown option '" + flag + "'";
+  return false;
+}
+
+bool checkModes(const CliOptions& o, std::string* error)
+{
+  if (o.json_path.empty())
+    *error = "--json out.json is required";
+  else if (o.regions_path.empty() && (o.model_path.empty() || o.target_path.empty()))
+    *error = "octree mode needs --model and --target (or give --regions for regions mode)";
+  else if (!o.regions_path.empty() && o.model_path.empty() == o.target_path.empty())
+    *error = "regions mode compares one octree with the regions: give --target (or --model), not both";
+  else
+    return true;
+  return false;
+}
+}  // namespace
+
+bool parseCliOptions(int argc, char** argv, CliOptions* options, std::string* error)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    if (flag == "-h" || flag == "--help")
+    {
+      options->help = true;
+      return true;
+    }
+    if (i + 1 >= argc)
+    {
+      *error = "option '" + flag + "' needs a value";
+      return false;
+    }
+    if (!applyValue(flag, argv[++i], options, error))
+      return false;
+  }
+  return checkModes(*options, error);
+}
+
+std::string cliUsage()
+{
+  return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
+         "              [--exceeding-ratio 0] [--missing-ratio 0] [--volume-threshold 0.001]\n"
+         "              [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
+         "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
+         "Ratios are fractions 0..1; --volume-threshold in m^3; --repeat N reports the median cycle time.\n"
+         "Exit status: 0 done, 1 bad input (file, tree, regions, resolution), 2 usage error.\n";
+}
+
+}  // namespace spatial_change_detection

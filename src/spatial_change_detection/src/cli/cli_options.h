@@ -1,0 +1,34 @@
+// Command line of the offline `detect` tool (documented in the package README).
+#ifndef SPATIAL_CHANGE_DETECTION_CLI_OPTIONS_H
+#define SPATIAL_CHANGE_DETECTION_CLI_OPTIONS_H
+
+#include <string>
+
+#include "spatial_change_detection/detector_config.h"
+
+namespace spatial_change_detection
+{
+struct CliOptions
+{
+  std::string model_path;       ///< --model (octree mode: the reference)
+  std::string target_path;      ///< --target
+  std::string regions_path;     ///< --regions: regions mode
+  std::string searchable_path;  ///< --searchable
+  std::string json_path;        ///< --json (required)
+  int repeat = 1;               ///< --repeat: run N times, report the median time
+  DetectorConfig config;
+  bool help = false;
+};
+
+/**
+ * Parses argv. Octree mode needs --model and --target; regions mode needs --regions and one
+ * octree (--target, or --model). @return false and *error on a usage error.
+ */
+bool parseCliOptions(int argc, char** argv, CliOptions* options, std::string* error);
+
+/// The usage text printed by --help and on usage errors.
+std::string cliUsage();
+
+}  // namespace spatial_change_detection
+
+#endif
