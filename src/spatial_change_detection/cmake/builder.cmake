@@ -28,3 +28,7 @@ if(CATKIN_ENABLE_TESTING)
     SCD_PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(scd_test_builder_core scd_builder ${GTEST_MAIN_LIBRARIES})
 endif()
+
+# Benchmark (bench/run_builder.sh): synthetic rack frames, ours vs liboctomap's insertPointCloud.
+add_executable(bench_builder bench/builder/bench_builder.cpp bench/builder/synthetic_rack.cpp)
+target_link_libraries(bench_builder scd_builder)

@@ -1,5 +1,7 @@
 #include "spatial_change_detection/builder/fast_integrator.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -46,11 +48,12 @@ struct Scan
   octomap::OcTreeKey key_origin;
   double max_range;  // < 0: unlimited
   KeyBox crop;
+  bool crop_enabled;
   std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
   std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
-  std::vector<std::uint64_t> touched;         // endpoint marks set while deduplicating
+  std::vector<std::int64_t> touched;          // endpoint marks set while deduplicating
 
   Ray cutRay(const octomap::point3d& endpoint) const
   {
@@ -96,11 +99,22 @@ struct Scan
   template <class Marks>
   void cast(Marks& marks, std::size_t first, std::size_t stride, std::vector<std::uint64_t>* free_keys) const
   {
+    GridStrides grid;
+    marks.strides(grid.strides);
+    grid.origin_index = marks.index(key_origin);
+    const auto visit = [&](const octomap::OcTreeKey& k, std::int64_t i) {
+      if (marks.markFree(i))
+        free_keys->push_back(packKey(k));
+    };
     for (std::size_t r = first; r < rays.size(); r += stride)
-      castRay(tree, origin, key_origin, rays[r].end, rays[r].key_end, crop, [&](const octomap::OcTreeKey& k) {
-        if (marks.contains(k) && marks.markFree(marks.index(k)))
-          free_keys->push_back(packKey(k));
-      });
+    {
+      const Ray& ray = rays[r];
+      grid.end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
+      if (crop_enabled)
+        castRay<true>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
+      else
+        castRay<false>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
+    }
   }
 };
 
@@ -118,41 +132,83 @@ std::vector<std::vector<std::uint64_t>> castAll(const Scan& scan, Marks& marks, 
   return free_keys;
 }
 
-/** Builds the sorted update codes and leaves the marks all zero again. */
+/** Turns one thread's free keys (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
+template <class Marks>
+void sortedCodes(const std::vector<std::uint64_t>& free_keys, const std::vector<octomap::OcTreeKey>* occupied,
+                 Marks& marks, std::vector<std::uint64_t>* codes)
+{
+  codes->clear();
+  codes->reserve(free_keys.size() + (occupied ? occupied->size() : 0));
+  for (std::uint64_t p : free_keys)
+  {
+    const octomap::OcTreeKey k = unpackKey(p);
+    codes->push_back(updateCode(k, false));
+    marks.clear(marks.index(k));
+  }
+  if (occupied)
+    for (const octomap::OcTreeKey& k : *occupied)
+      codes->push_back(updateCode(k, true));
+  std::vector<std::uint64_t> scratch;
+  sortCodes(codes, &scratch);
+}
+
+/** Builds the sorted update codes (per thread, then merged) and leaves the marks all zero again. */
 template <class Marks>
 std::vector<std::uint64_t> collectCodes(Scan& scan, Marks& marks, const std::vector<std::vector<std::uint64_t>>& free,
-                                        IntegrationStats* stats)
+                                        bool parallel, IntegrationStats* stats)
 {
-  std::vector<std::uint64_t> codes;
-  std::size_t n_free = 0;
-  for (const auto& f : free)
-    n_free += f.size();
-  codes.reserve(n_free + scan.occupied.size());
-  for (const auto& f : free)
-    for (std::uint64_t p : f)
-    {
-      const octomap::OcTreeKey k = unpackKey(p);
-      codes.push_back(updateCode(k, false));
-      marks.clear(marks.index(k));
-    }
-  for (const octomap::OcTreeKey& k : scan.occupied)
-    codes.push_back(updateCode(k, true));
+  std::vector<std::vector<std::uint64_t>> parts(free.size());
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < free.size(); ++t)
+  {
+    const auto* occ = t == 0 ? &scan.occupied : nullptr;
+    if (parallel && t > 0)
+      threads.emplace_back([&, t, occ] { sortedCodes(free[t], occ, marks, &parts[t]); });
+    else if (t > 0)
+      sortedCodes(free[t], occ, marks, &parts[t]);
+  }
+  sortedCodes(free[0], &scan.occupied, marks, &parts[0]);
+  for (std::thread& t : threads)
+    t.join();
   for (auto i : scan.touched)
     marks.clear(i);
-  stats->free_updates = n_free;
+  stats->free_updates = 0;
+  for (const auto& f : free)
+    stats->free_updates += f.size();
   stats->occupied_updates = scan.occupied.size();
-  std::vector<std::uint64_t> scratch;
-  sortCodes(&codes, &scratch);
+  std::vector<std::uint64_t> codes = std::move(parts[0]);
+  for (std::size_t t = 1; t < parts.size(); ++t)
+  {
+    std::vector<std::uint64_t> merged(codes.size() + parts[t].size());
+    std::merge(codes.begin(), codes.end(), parts[t].begin(), parts[t].end(), merged.begin());
+    codes.swap(merged);
+  }
   return codes;
 }
 
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point* t)
+{
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
+  *t = now;
+  return ms;
+}
+
 template <class Marks>
-std::vector<std::uint64_t> runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats)
+std::vector<std::uint64_t> runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats,
+                                   Clock::time_point* t)
 {
   scan.dedupe(marks);
   stats->unique_endpoints = scan.rays.size();
+  stats->prepare_ms += msSince(t);
   const auto free = castAll(scan, marks, threads);
-  return collectCodes(scan, marks, free, stats);
+  stats->cast_ms = msSince(t);
+  // Clearing marks from several threads is safe: each voxel is in exactly one thread's list.
+  auto codes = collectCodes(scan, marks, free, threads > 1, stats);
+  stats->sort_ms = msSince(t);
+  return codes;
 }
 }  // namespace
 
@@ -184,7 +240,7 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   if (std::fabs(tree.getResolution() - config_.resolution_m) > 1e-9)
     throw std::invalid_argument("FastIntegrator: tree resolution " + std::to_string(tree.getResolution()) +
                                 " m differs from the configured " + std::to_string(config_.resolution_m) + " m");
-  Scan scan{ tree, origin, {}, config_.sensor_model.max_range_m, {}, {}, {}, {}, {}, {} };
+  Scan scan{ tree, origin, {}, config_.sensor_model.max_range_m, {}, bool(config_.crop), {}, {}, {}, {}, {} };
   if (!finite(origin) || !tree.coordToKeyChecked(origin, scan.key_origin))
     throw std::invalid_argument("FastIntegrator: sensor origin is not finite or outside the tree's range");
 
@@ -195,6 +251,7 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   scan.crop = KeyBox::fromKeys(tree, crop_lo, crop_hi);
 
   IntegrationStats stats;
+  Clock::time_point t = Clock::now();
   stats.input_points = points_world.size();
   // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
@@ -224,15 +281,23 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     }
   }
 
+  stats.prepare_ms = msSince(&t);
   std::vector<std::uint64_t> codes;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    // One voxel of margin: traversals may overshoot their end voxel by one at floating-point ties.
+    lo[i] = lo[i] > 0 ? lo[i] - 1 : 0;
+    hi[i] = hi[i] < 0xffff ? hi[i] + 1 : 0xffff;
+  }
   if (grid_->reset(lo, hi, kMaxGridCells))
-    codes = runScan(scan, *grid_, config_.num_threads, &stats);
+    codes = runScan(scan, *grid_, config_.num_threads, &stats, &t);
   else
   {
     VoxelMarkMap map;  // not thread-safe: one thread
-    codes = runScan(scan, map, 1, &stats);
+    codes = runScan(scan, map, 1, &stats, &t);
   }
   applySortedUpdates(tree, codes);
+  stats.update_ms = msSince(&t);
   return stats;
 }
 

@@ -110,29 +110,34 @@ octomap::OcTreeKey keyOfCode(std::uint64_t code)
 
 void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
 {
-  // 5 passes of 10 bits cover the 49 used bits; small histograms stay in L1.
-  constexpr unsigned kBits = 10, kBuckets = 1u << kBits, kPasses = 5;
+  // 4 passes of 13 bits cover the 49 used bits; all histograms come from one read, and passes
+  // whose digit is the same for every code (high key bits of a small scan) are skipped.
+  constexpr unsigned kBits = 13, kBuckets = 1u << kBits, kPasses = 4;
+  std::vector<std::size_t> count(std::size_t(kPasses) * kBuckets, 0);
+  for (std::uint64_t c : *codes)
+    for (unsigned pass = 0; pass < kPasses; ++pass)
+      ++count[pass * kBuckets + ((c >> (pass * kBits)) & (kBuckets - 1))];
   scratch->resize(codes->size());
   std::vector<std::uint64_t>* src = codes;
   std::vector<std::uint64_t>* dst = scratch;
   for (unsigned pass = 0; pass < kPasses; ++pass)
   {
+    std::size_t* hist = &count[pass * kBuckets];
     const unsigned shift = pass * kBits;
-    std::array<std::size_t, kBuckets> count{};
-    for (std::uint64_t c : *src)
-      ++count[(c >> shift) & (kBuckets - 1)];
+    if (!src->empty() && hist[((*src)[0] >> shift) & (kBuckets - 1)] == src->size())
+      continue;  // one digit value only: this pass would not reorder anything
     std::size_t sum = 0;
-    for (std::size_t& c : count)
+    for (unsigned d = 0; d < kBuckets; ++d)
     {
-      const std::size_t n = c;
-      c = sum;
+      const std::size_t n = hist[d];
+      hist[d] = sum;
       sum += n;
     }
     for (std::uint64_t c : *src)
-      (*dst)[count[(c >> shift) & (kBuckets - 1)]++] = c;
+      (*dst)[hist[(c >> shift) & (kBuckets - 1)]++] = c;
     std::swap(src, dst);
   }
-  if (src != codes)  // an odd number of passes leaves the result in scratch
+  if (src != codes)  // the result ended in scratch
     codes->swap(*scratch);
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <octomap/OcTree.h>
@@ -70,15 +71,34 @@ inline bool clipToBox(const KeyBox& box, const octomap::point3d& origin, const o
   return lo <= hi;
 }
 
+/** Index of the smallest of three (liboctomap's tie order). */
+inline unsigned argMin(const double t[3])
+{
+  return t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
+}
+
 /**
- * Calls visit(key) for each voxel OcTree::computeRayKeys(origin, end) would return that lies in
- * box: the origin's voxel and every voxel the segment crosses, without the end voxel. The part of
- * the ray before the box is skipped in O(1) (same voxels up to floating-point ties at voxel
- * corners); traversal stops when the ray leaves the box.
+ * Where the grid of marks lives: voxel (x, y, z) has index x*strides[0] + y*strides[1] +
+ * z*strides[2] relative to the origin's index. Lets the traversal step an index, not a key.
  */
-template <class Visit>
+struct GridStrides
+{
+  std::int64_t strides[3];
+  std::int64_t origin_index;
+  std::int64_t end_index;  // of the ray's end voxel (the traversal stops there)
+};
+
+/**
+ * Calls visit(key, index) for each voxel OcTree::computeRayKeys(origin, end) would return that
+ * lies in box: the origin's voxel and every voxel the segment crosses, without the end voxel. The
+ * part of the ray before the box is skipped in O(1) (same voxels up to floating-point ties at
+ * voxel corners); traversal stops when the ray leaves the box. kCheckBox = false skips the
+ * per-voxel box test when the box is the whole key space.
+ */
+template <bool kCheckBox, class Visit>
 inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin, const octomap::OcTreeKey& key_origin,
-                    const octomap::point3d& end, const octomap::OcTreeKey& key_end, const KeyBox& box, Visit&& visit)
+                    const octomap::point3d& end, const octomap::OcTreeKey& key_end, const KeyBox& box,
+                    const GridStrides& grid, Visit&& visit)
 {
   if (key_origin == key_end)
     return;
@@ -91,11 +111,14 @@ inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
 
   const double resolution = tree.getResolution();
   int step[3];
+  std::int64_t index_step[3];
   double t_max[3], t_delta[3];
   octomap::OcTreeKey key = key_origin;
+  std::int64_t index = grid.origin_index;
   for (unsigned i = 0; i < 3; ++i)
   {
     step[i] = direction(i) > 0.f ? 1 : (direction(i) < 0.f ? -1 : 0);
+    index_step[i] = step[i] * grid.strides[i];
     if (step[i] != 0)
     {
       // Same arithmetic as liboctomap so the same voxels come out.
@@ -119,36 +142,32 @@ inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
       // Number of voxel borders on this axis the ray crosses before entering the box.
       const double n = std::floor((t_enter - t_max[i]) / t_delta[i]) + 1.;
       key[i] = octomap::key_type(int(key[i]) + step[i] * int(n));
+      index += index_step[i] * std::int64_t(n);
       t_max[i] += n * t_delta[i];
       jumped = true;
     }
   }
-  if (!jumped)
-  {
-    if (box.contains(key))
-      visit(key);
-  }
-  else
-  {
-    if (key == key_end || std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length)
-      return;
-    if (box.contains(key))
-      visit(key);
-  }
+  if (jumped && (key == key_end || std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length))
+    return;
+  if (!kCheckBox || box.contains(key))
+    visit(key, index);
 
+  // dim: the axis of the current voxel's exit; carried over so each step computes it once.
+  unsigned dim = argMin(t_max);
   while (true)
   {
-    const unsigned dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     if (t_max[dim] > t_exit)
-      return;  // the next voxel starts outside the box
+      return;  // the next voxel starts outside the box (or after the end point)
     key[dim] = octomap::key_type(int(key[dim]) + step[dim]);
+    index += index_step[dim];
     t_max[dim] += t_delta[dim];
-    if (key == key_end)
+    if (index == grid.end_index)
       return;
-    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length)
-      return;
-    if (box.contains(key))
-      visit(key);
+    dim = argMin(t_max);
+    if (t_max[dim] > length)
+      return;  // liboctomap's test: the new voxel ends beyond the end point
+    if (!kCheckBox || box.contains(key))
+      visit(key, index);
   }
 }
 

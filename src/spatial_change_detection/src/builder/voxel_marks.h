@@ -39,7 +39,8 @@ inline octomap::OcTreeKey unpackKey(std::uint64_t p)
 /**
  * Dense flags over a key box: one byte per voxel, kept zeroed between scans (the caller clears the
  * cells it touched), so a scan costs what it touches, not the box volume. Marking free cells is
- * safe from several threads.
+ * safe from several threads. The caller makes the box one voxel larger than the scan's keys, so
+ * ray traversals (which can overshoot the end voxel by one at floating-point ties) stay inside.
  */
 class VoxelMarkGrid
 {
@@ -68,24 +69,34 @@ public:
     return k[0] >= lo_[0] && k[1] >= lo_[1] && k[2] >= lo_[2] && std::size_t(k[0] - lo_[0]) < ex_ &&
            std::size_t(k[1] - lo_[1]) < ey_ && std::size_t(k[2] - lo_[2]) < ez_;
   }
-  std::size_t index(const octomap::OcTreeKey& k) const
+  std::int64_t index(const octomap::OcTreeKey& k) const
   {
-    return std::size_t(k[0] - lo_[0]) + ex_ * (std::size_t(k[1] - lo_[1]) + ey_ * std::size_t(k[2] - lo_[2]));
+    return std::int64_t(std::size_t(k[0] - lo_[0]) + ex_ * (std::size_t(k[1] - lo_[1]) + ey_ * std::size_t(k[2] - lo_[2])));
   }
-  /** @return the flags before setting bits. */
-  std::uint8_t setBits(std::size_t i, std::uint8_t bits)
+  /** Index steps per key step on x, y, z. */
+  void strides(std::int64_t out[3]) const
   {
-    return cells_[i].fetch_or(bits, std::memory_order_relaxed);
+    out[0] = 1;
+    out[1] = std::int64_t(ex_);
+    out[2] = std::int64_t(ex_ * ey_);
+  }
+  /** @return the flags before setting bits. Single-threaded use only (no read-modify-write). */
+  std::uint8_t setBits(std::int64_t i, std::uint8_t bits)
+  {
+    const std::uint8_t before = cells_[i].load(std::memory_order_relaxed);
+    if ((before & bits) != bits)
+      cells_[i].store(before | bits, std::memory_order_relaxed);
+    return before;
   }
   /** @return true if this call marked the voxel free (it was neither free nor occupied). */
-  bool markFree(std::size_t i)
+  bool markFree(std::int64_t i)
   {
     // The plain load first keeps the common "already marked" case free of atomic writes.
     if (cells_[i].load(std::memory_order_relaxed) & (kMarkFree | kMarkOccupied))
       return false;
     return !(cells_[i].fetch_or(kMarkFree, std::memory_order_relaxed) & (kMarkFree | kMarkOccupied));
   }
-  void clear(std::size_t i) { cells_[i].store(0, std::memory_order_relaxed); }
+  void clear(std::int64_t i) { cells_[i].store(0, std::memory_order_relaxed); }
 
 private:
   std::unique_ptr<std::atomic<std::uint8_t>[]> cells_;
@@ -99,15 +110,22 @@ class VoxelMarkMap
 {
 public:
   bool contains(const octomap::OcTreeKey&) const { return true; }
-  std::uint64_t index(const octomap::OcTreeKey& k) const { return packKey(k); }
-  std::uint8_t setBits(std::uint64_t i, std::uint8_t bits)
+  /** The packed key, which is linear in the key: strides 1, 2^16, 2^32. */
+  std::int64_t index(const octomap::OcTreeKey& k) const { return std::int64_t(packKey(k)); }
+  void strides(std::int64_t out[3]) const
+  {
+    out[0] = 1;
+    out[1] = std::int64_t(1) << 16;
+    out[2] = std::int64_t(1) << 32;
+  }
+  std::uint8_t setBits(std::int64_t i, std::uint8_t bits)
   {
     std::uint8_t& v = marks_[i];
     const std::uint8_t before = v;
     v |= bits;
     return before;
   }
-  bool markFree(std::uint64_t i)
+  bool markFree(std::int64_t i)
   {
     std::uint8_t& v = marks_[i];
     if (v & (kMarkFree | kMarkOccupied))
@@ -115,10 +133,10 @@ public:
     v |= kMarkFree;
     return true;
   }
-  void clear(std::uint64_t i) { marks_.erase(i); }
+  void clear(std::int64_t i) { marks_.erase(i); }
 
 private:
-  std::unordered_map<std::uint64_t, std::uint8_t> marks_;
+  std::unordered_map<std::int64_t, std::uint8_t> marks_;
 };
 
 }  // namespace builder

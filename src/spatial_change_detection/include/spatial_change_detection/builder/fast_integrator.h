@@ -44,6 +44,10 @@ struct IntegrationStats
   std::size_t unique_endpoints = 0; ///< distinct endpoint voxels (rays actually cast)
   std::size_t occupied_updates = 0; ///< voxels updated as hit
   std::size_t free_updates = 0;     ///< voxels updated as miss
+  double prepare_ms = 0.;           ///< time spent discretising and deduplicating endpoints [ms]
+  double cast_ms = 0.;              ///< time spent ray casting [ms]
+  double sort_ms = 0.;              ///< time spent ordering the updates [ms]
+  double update_ms = 0.;            ///< time spent updating the tree [ms]
 };
 
 class VoxelMarkGrid;
