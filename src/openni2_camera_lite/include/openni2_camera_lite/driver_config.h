@@ -1,0 +1,43 @@
+// Configuration of the OpenNI2 camera driver and the pinhole intrinsics it publishes.
+// ROS-free: the node copies rosparams into DriverConfig in ros_params.cpp only.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace openni2_camera_lite
+{
+/// What to open and how to stream it.
+struct DriverConfig
+{
+  std::string device_uri;        ///< OpenNI2 URI; empty = the first device found
+  int width_px = 640;            ///< 640x480 or 320x240 (both streams)
+  int height_px = 480;
+  int fps_hz = 30;               ///< 30 (or 60 at QVGA on some devices)
+  bool depth_registration = true;  ///< hardware depth-to-colour registration
+  bool color_enabled = true;     ///< stream RGB as well as depth
+  int wait_timeout_ms = 2000;    ///< frame wait before a "no frames" warning [ms]
+  std::string rgb_frame_id = "camera_rgb_optical_frame";
+  std::string depth_frame_id = "camera_depth_optical_frame";
+
+  /// Empty when valid, otherwise a message naming the bad field.
+  std::string validate() const;
+};
+
+/// Pinhole intrinsics of an undistorted image [px].
+struct Intrinsics
+{
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  int width_px = 0, height_px = 0;
+
+  /// Row-major 3x3 K and 3x4 P as sensor_msgs/CameraInfo wants them.
+  std::array<double, 9> k() const;
+  std::array<double, 12> p() const;
+};
+
+/// Intrinsics of a width x height image with the given fields of view [rad]; the principal
+/// point is the image centre (pixel centres at integer coordinates), as OpenNI2 reports.
+/// Throws std::invalid_argument for non-positive sizes or angles outside (0, pi).
+Intrinsics intrinsicsFromFov(int width_px, int height_px, double hfov_rad, double vfov_rad);
+
+}  // namespace openni2_camera_lite
