@@ -1,0 +1,28 @@
+"""The data sets the bench runs: the reproduction (Table 7), its CI miniature, the second set."""
+import os
+
+from . import table7
+from .bench import DataSet
+
+EVAL_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REPRO_DIR = os.path.join(EVAL_DIR, "scenarios", "repro")
+SECOND_DIR = os.path.join(EVAL_DIR, "scenarios", "second")
+# World box the prototype's merged clouds are cut to: the reproduction's searchable space.
+REPRO_CROP = ((-1.25, -0.65, 0.36), (1.25, 0.65, 1.40))
+
+
+def repro(frames=60, resolution="vga"):
+    """Five scenarios, all 20 ordered pairs, the Table 9 grid and the prototype."""
+    scenes = {n: os.path.join(REPRO_DIR, f"scenario_{n}.yaml") for n in table7.SCENARIOS}
+    return DataSet("reproduction", scenes, table7.ordered_pairs(),
+                   searchable=os.path.join(REPRO_DIR, "searchable.yaml"), frames=frames,
+                   resolution=resolution, seed_base=100, crop=REPRO_CROP)
+
+
+def ci(frames=12):
+    """The CI miniature: scenarios 1 and 2 (a box added, one removed, two unmoving), both
+    orders, QVGA, few frames, default parameters only, no prototype."""
+    scenes = {n: os.path.join(REPRO_DIR, f"scenario_{n}.yaml") for n in (1, 2)}
+    return DataSet("ci", scenes, [(1, 2), (2, 1)],
+                   searchable=os.path.join(REPRO_DIR, "searchable.yaml"), frames=frames,
+                   resolution="qvga", seed_base=100, with_grid=False, with_prototype=False)

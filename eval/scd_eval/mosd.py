@@ -1,0 +1,115 @@
+"""Ground truth of the real mOSD captures (see /work/shared/data/mosd/README.md).
+
+All captures share one static camera pose, so pixel (u, v) looks along the same ray in every
+capture. For an ordered pair (model A, target B), with objects = pixels grouped by label // 10
+(label >= 20):
+- an object of B is *exceeding* if most of its pixels (>= CHANGED_FRACTION) are closer to the
+  camera in B than in A by more than DEPTH_CHANGE_M (or had no reading in A);
+- an object of A is *missing* if most of its pixels are farther in B by more than DEPTH_CHANGE_M:
+  the ray now passes where its surface was (an object merely hidden behind a new one is not
+  missing: the octree sees unknown there, not free);
+- an object of B is *unmoving* if at most UNCHANGED_FRACTION of its pixels changed;
+- objects in between (partly moved, partly hidden) are *ambiguous*: not a change, not a TN.
+Each object's box is the 1st..99th percentile bounds of its points, in the camera optical frame.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .geometry import Box
+from .pcd import read_pcd
+from .truth import PairTruth
+
+DEPTH_CHANGE_M = 0.02
+CHANGED_FRACTION = 0.5
+UNCHANGED_FRACTION = 0.2
+MIN_OBJECT_PIXELS = 200   # label fragments smaller than this are segmentation crumbs
+
+
+@dataclass
+class Capture:
+    """One organised capture: xyz (H*W, 3) with NaN for no reading, object group per pixel."""
+
+    name: str
+    xyz: np.ndarray
+    group: np.ndarray   # label // 10; 0 invalid, 0 table (labels 1..9), >= 2 objects
+
+    @property
+    def z(self):
+        return self.xyz[:, 2]
+
+
+def load_capture(path, name=None):
+    """Capture from an mOSD PCD (fields label x y z rgba)."""
+    fields, _, _ = read_pcd(path)
+    xyz = np.column_stack([fields["x"], fields["y"], fields["z"]]).astype(np.float64)
+    return Capture(name or path, xyz, (fields["label"] // 10).astype(np.int64))
+
+
+def _box(capture, mask, oid):
+    pts = capture.xyz[mask]
+    pts = pts[np.all(np.isfinite(pts), axis=1)]
+    lo, hi = np.percentile(pts, 1, axis=0), np.percentile(pts, 99, axis=0)
+    hi = np.maximum(hi, lo + 1e-3)   # a flat object still needs a box with volume
+    return Box(oid, tuple(lo), tuple(hi), "object")
+
+
+def _objects(capture):
+    """[(group id, pixel mask)] of the capture's objects big enough to count."""
+    out = []
+    for g in np.unique(capture.group):
+        mask = (capture.group == g) & np.isfinite(capture.z)
+        if g >= 2 and mask.sum() >= MIN_OBJECT_PIXELS:
+            out.append((int(g), mask))
+    return out
+
+
+@dataclass
+class MosdPairTruth(PairTruth):
+    """PairTruth plus the ambiguous objects (neither changes nor negatives)."""
+
+    ambiguous: list = field(default_factory=list)
+
+
+def pair_truth(model, target):
+    """MosdPairTruth of capture model -> capture target."""
+    truth = MosdPairTruth()
+    za, zb = model.z, target.z
+    closer = np.isnan(za) | (za - zb > DEPTH_CHANGE_M)      # NaN in zb compares False
+    for g, mask in _objects(target):
+        frac = float(np.mean(closer[mask]))
+        box = _box(target, mask, f"{target.name}:obj{g}")
+        if frac >= CHANGED_FRACTION:
+            truth.exceeding.append(box)
+        elif frac <= UNCHANGED_FRACTION:
+            truth.unmoving.append(box)
+        else:
+            truth.ambiguous.append(box)
+    farther = zb - za > DEPTH_CHANGE_M
+    for g, mask in _objects(model):
+        frac = float(np.mean(farther[mask]))
+        if frac >= CHANGED_FRACTION:
+            truth.missing.append(_box(model, mask, f"{model.name}:obj{g}"))
+    return truth
+
+
+def without_ambiguous(detections, truth, margin_m):
+    """Detections whose centre is not inside an ambiguous object's grown box (those are neither
+    right nor wrong)."""
+    return [d for d in detections
+            if not any(b.contains(d.center, margin_m) for b in truth.ambiguous)]
+
+
+def capture_points(capture):
+    """(N, 3) finite points of a capture [m], camera optical frame, for the octree builder."""
+    pts = capture.xyz
+    return pts[np.all(np.isfinite(pts), axis=1)]
+
+
+def pairs(names, n_random=9, seed=0):
+    """Consecutive pairs (a -> next) plus n_random other ordered pairs drawn with a fixed seed."""
+    consecutive = [(a, b) for a, b in zip(names, names[1:])]
+    others = [(a, b) for a in names for b in names if a != b and (a, b) not in consecutive]
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(others), size=min(n_random, len(others)), replace=False)
+    return consecutive + [others[i] for i in sorted(pick)]

@@ -1,0 +1,105 @@
+"""Markdown tables and summary.json from scored results."""
+import numpy as np
+
+from . import grid
+
+CLASSES = ("exceeding", "missing")
+
+
+def pct(x):
+    """'93.3 %' or '-' for None."""
+    return "-" if x is None else f"{100.0 * x:.1f} %"
+
+
+def cm(x):
+    """'1.2 cm' or '-' for None."""
+    return "-" if x is None else f"{100.0 * x:.1f} cm"
+
+
+def _table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def volume_errors(score):
+    """(median |V_cluster - V_box| / V_box, median V_cluster / V_box) of matched boxes."""
+    if not score.matches:
+        return None, None
+    ratio = np.array([m.volume_m3 / m.box_volume_m3 for m in score.matches])
+    return float(np.median(np.abs(ratio - 1.0))), float(np.median(ratio))
+
+
+def headline_table(scores):
+    """Default parameters (and the prototype), per class: counts, rates, centre errors."""
+    rows = []
+    for label, name in ((grid.DEFAULT, "detector (default config)"),
+                        ("prototype", "prototype (PCL, §4.2)")):
+        for kind in CLASSES:
+            s = scores.get(label, {}).get(kind)
+            if s is None:
+                continue
+            d = s.as_dict()
+            rows.append([name, kind, s.tp, s.fp, s.tn, s.fn, pct(s.tpr), pct(s.fpr),
+                         cm(d["center_error_median_m"]), cm(d["bounds_center_error_median_m"])])
+    return _table(["", "class", "TP", "FP", "TN", "FN", "TPR", "FPR", "centre err. (median)",
+                   "bounds-centre err. (median)"], rows)
+
+
+def grid_table(scores, kind):
+    """One class over the Table 9 grid."""
+    rows = []
+    for label, params in grid.table9():
+        s = scores.get(label, {}).get(kind)
+        if s is None:
+            continue
+        rows.append([f"{100 * params['exceeding_ratio']:g} %", f"{params['volume_threshold_m3']:g}",
+                     s.tp, s.fp, s.tn, s.fn, pct(s.tpr), pct(s.fpr)])
+    return _table(["ratio", "volume [m³]", "TP", "FP", "TN", "FN", "TPR", "FPR"], rows)
+
+
+def volume_table(scores):
+    """Volume error of matched boxes under the default parameters."""
+    rows = []
+    for kind in CLASSES:
+        s = scores.get(grid.DEFAULT, {}).get(kind)
+        if s is None:
+            continue
+        err, ratio = volume_errors(s)
+        rows.append([kind, len(s.matches), pct(err),
+                     "-" if ratio is None else f"{ratio:.2f}"])
+    return _table(["class", "matched boxes", "median |V − V_box| / V_box",
+                   "median V / V_box"], rows)
+
+
+def pair_table(pairs, table7=None):
+    """Per pair under the default parameters: truth counts, per-class TP/FP/FN, TN."""
+    rows = []
+    for m, t, sc in pairs:
+        e, x = sc["exceeding"], sc["missing"]
+        row = [f"{m} → {t}"]
+        truth = (e.tp + e.fn, x.tp + x.fn)
+        row.append(f"{truth[0]}, {truth[1]}")
+        if table7 is not None:
+            row.append(", ".join(str(v) for v in table7.get((m, t), ("?",))))
+        row += [f"{e.tp}/{e.fp}/{e.fn}", f"{x.tp}/{x.fp}/{x.fn}", f"{e.tn}/{x.tn}"]
+        rows.append(row)
+    header = ["pair", "exc., mis. (ours)"] + (["Table 7 (exc., mis., unm.)"] if table7 else [])
+    header += ["exceeding TP/FP/FN", "missing TP/FP/FN", "TN exc./mis."]
+    return _table(header, rows)
+
+
+def summary_entry(scores, margin):
+    """summary.json entry of one data set: default parameters per class, and the prototype."""
+    out = {"margin_m": margin}
+    for kind in CLASSES:
+        s = scores.get(grid.DEFAULT, {}).get(kind)
+        if s is not None:
+            d = s.as_dict()
+            d["volume_error_median"], d["volume_ratio_median"] = volume_errors(s)
+            out[kind] = d
+    if "prototype" in scores:
+        out["prototype_exceeding"] = scores["prototype"]["exceeding"].as_dict()
+    out["grid"] = {label: {k: scores[label][k].as_dict() for k in CLASSES}
+                   for label, _ in grid.table9() if label in scores}
+    return out
