@@ -19,10 +19,10 @@
 
   <node pkg="wm_json_bridge" type="wm_json_bridge_node" name="wm_json_bridge" output="screen">
     <rosparam command="load" file="$(arg config)"/>
-    <param name="model_path" value="$(arg model)"/>
-    <param name="journal_path" value="$(arg journal)"/>
-    <param name="robot_id" value="$(arg robot_id)"/>
-    <param name="apply_updates" value="$(arg apply_updates)"/>
+    <param name="model_path" type="str" value="$(arg model)"/>
+    <param name="journal_path" type="str" value="$(arg journal)"/>
+    <param name="robot_id" type="str" value="$(arg robot_id)"/>
+    <param name="apply_updates" type="bool" value="$(arg apply_updates)"/>
     <remap from="inconsistencies" to="$(arg inconsistencies)"/>
     <remap from="world_model_updates" to="$(arg updates)"/>
   </node>

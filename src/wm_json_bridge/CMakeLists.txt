@@ -7,8 +7,9 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS
-  nodes/wm_json_bridge_node
+  nodes/${PROJECT_NAME}_node
   scripts/wm_to_regions
+  scripts/wm_journal
   scripts/wm_to_scene
   scripts/wm_validate
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -40,15 +40,26 @@ def inconsistency(j, nan=False):
     c = Point(float("nan") if nan else x, -2.0, 0.5)
     return Inconsistency(
         kind=Inconsistency.EXCEEDING if j % 2 else Inconsistency.MISSING,
-        center=c, volume=0.002, min=Point(x - 0.05, -2.05, 0.45), max=Point(x + 0.05, -1.95, 0.55),
-        cell_count=16, region_id="bad" if nan else "d%d" % j, region_name="test %d" % j,
+        center=c,
+        volume=0.002,
+        min=Point(x - 0.05, -2.05, 0.45),
+        max=Point(x + 0.05, -1.95, 0.55),
+        cell_count=16,
+        region_id="bad" if nan else "d%d" % j,
+        region_name="test %d" % j,
     )
 
 
 def cycle_msg(k):
-    msg = InconsistencyArray(mode=InconsistencyArray.MODE_REGIONS, model_id="/regions",
-                             target_id="test", exceeding_ratio=0.0, missing_ratio=0.0,
-                             volume_threshold=0.001, algorithm="fast")
+    msg = InconsistencyArray(
+        mode=InconsistencyArray.MODE_REGIONS,
+        model_id="/regions",
+        target_id="test",
+        exceeding_ratio=0.0,
+        missing_ratio=0.0,
+        volume_threshold=0.001,
+        algorithm="fast",
+    )
     msg.header.stamp = rospy.Time.from_sec(1000.0 + k)
     msg.header.frame_id = "world"
     msg.inconsistencies = [inconsistency(j) for j in (k - 1, k) if j >= 1]
@@ -82,14 +93,25 @@ class CrashRestartTest(unittest.TestCase):
     def start_node(self):
         exe = roslib.packages.find_node("wm_json_bridge", "wm_json_bridge_node")[0]
         model = os.path.join(
-            os.path.dirname(rospkg.RosPack().get_path("wm_json_bridge")), "..", "config",
-            "world_model_example.json")
-        self.proc = subprocess.Popen([
-            exe, "__name:=bridge_under_test", "_journal_path:=" + self.journal,
-            "_model_path:=" + os.path.abspath(model),
-            "inconsistencies:=/test/inconsistencies", "world_model_updates:=/test/updates"])
-        self.wait_for(lambda: self.pub.get_num_connections() > 0
-                      and self.sub.get_num_connections() > 0, "node connects")
+            os.path.dirname(rospkg.RosPack().get_path("wm_json_bridge")),
+            "..",
+            "config",
+            "world_model_example.json",
+        )
+        self.proc = subprocess.Popen(
+            [
+                exe,
+                "__name:=bridge_under_test",
+                "_journal_path:=" + self.journal,
+                "_model_path:=" + os.path.abspath(model),
+                "inconsistencies:=/test/inconsistencies",
+                "world_model_updates:=/test/updates",
+            ]
+        )
+        self.wait_for(
+            lambda: self.pub.get_num_connections() > 0 and self.sub.get_num_connections() > 0,
+            "node connects",
+        )
 
     def wait_for(self, cond, what):
         deadline = time.time() + WAIT_S

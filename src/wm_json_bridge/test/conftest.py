@@ -8,15 +8,25 @@ import pytest
 from wm_json_bridge.geometry import rectangle
 
 EXAMPLE = os.path.join(
-    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "config", "world_model_example.json"
+    os.path.dirname(os.path.abspath(__file__)),
+    "..",
+    "..",
+    "..",
+    "config",
+    "world_model_example.json",
 )
 
 
 def node(id, name, parent, xyz=(0, 0, 0), rpy=(0, 0, 0), size=None, **props):
-    d = {"id": id, "name": name, "parent": parent,
-         "origin": {"xyz": list(xyz), "rpy": list(rpy)},
-         "boundingVolume": None if size is None else {"polyline": rectangle(size[0], size[1]),
-                                                      "height": size[2]}}
+    d = {
+        "id": id,
+        "name": name,
+        "parent": parent,
+        "origin": {"xyz": list(xyz), "rpy": list(rpy)},
+        "boundingVolume": None
+        if size is None
+        else {"polyline": rectangle(size[0], size[1]), "height": size[2]},
+    }
     if props:
         d["properties"] = props
     return d
@@ -27,11 +37,15 @@ def tiny_doc():
     0.2 x 0.2 x 0.2 m resting on the level at level-x = -0.3: world box (0.5..0.9, -0.1..0.1,
     0.3..0.5)."""
     return {
-        "format": "stamina_world_model", "version": 0, "frame_id": "world",
+        "format": "stamina_world_model",
+        "version": 0,
+        "frame_id": "world",
         "nodes": [
             node("world", "world", None),
             node("rack_a", "rack", "world", xyz=(1.0, 0.0, 0.5), size=(1.2, 0.6, 1.0)),
-            node("rack_a_l0", "rack_level", "rack_a", xyz=(0, 0, 0.0), size=(1.0, 0.5, 0.4), level=0),
+            node(
+                "rack_a_l0", "rack_level", "rack_a", xyz=(0, 0, 0.0), size=(1.0, 0.5, 0.4), level=0
+            ),
             node("box_1", "box", "rack_a_l0", xyz=(-0.3, 0.0, -0.1), size=(0.2, 0.2, 0.2)),
         ],
     }

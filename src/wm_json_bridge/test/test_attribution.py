@@ -94,7 +94,10 @@ def test_pairs_too_far_apart_or_too_different_stay_separate(tmp_path, example_pa
     tiny = det(EXCEEDING, (0.3, -0.37, 0.95), (0.03, 0.03, 0.03))
     docs, _ = b.process(Cycle(1.0, "world", [gone, far, tiny]))
     assert [d["attribution"]["type"] for d in docs] == [
-        "object_missing", "unknown_object", "unknown_object"]
+        "object_missing",
+        "unknown_object",
+        "unknown_object",
+    ]
 
 
 def test_an_exceeding_appearing_later_pairs_with_a_live_missing(tmp_path, example_path):

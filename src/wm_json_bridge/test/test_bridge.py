@@ -35,14 +35,33 @@ def test_document_carries_everything_the_planner_needs(tmp_path, example_path):
     docs, _ = b.process(cycle(12.5, [NEW_L0], exceeding_ratio=0.1, volume_threshold_m3=0.001))
     d = docs[0]
     assert (d["type"], d["event"], d["kind"], d["seq"], d["track_id"]) == (
-        "inconsistency", "detected", "exceeding", 1, 1)
+        "inconsistency",
+        "detected",
+        "exceeding",
+        1,
+        1,
+    )
     assert d["center"] == [0.75, -0.3, 0.45] and d["volume_m3"] == pytest.approx(0.0064)
     assert d["bounds"]["min"] == pytest.approx([0.65, -0.4, 0.37])
-    assert (d["frame_id"], d["stamp"], d["first_seen"], d["last_seen"]) == ("world", 12.5, 12.5, 12.5)
-    assert d["source"] == {"robot": "r7", "node": "/detector", "mode": "regions", "model_id": "",
-                           "target_id": "", "algorithm": ""}
-    assert d["thresholds"] == {"exceeding_ratio": 0.1, "missing_ratio": 0.0,
-                               "volume_threshold_m3": 0.001}
+    assert (d["frame_id"], d["stamp"], d["first_seen"], d["last_seen"]) == (
+        "world",
+        12.5,
+        12.5,
+        12.5,
+    )
+    assert d["source"] == {
+        "robot": "r7",
+        "node": "/detector",
+        "mode": "regions",
+        "model_id": "",
+        "target_id": "",
+        "algorithm": "",
+    }
+    assert d["thresholds"] == {
+        "exceeding_ratio": 0.1,
+        "missing_ratio": 0.0,
+        "volume_threshold_m3": 0.001,
+    }
     assert d["world_model"]["version"] == 0
     json.dumps(d, allow_nan=False)
 

@@ -31,10 +31,15 @@ def test_every_yaml_parameter_has_a_comment():
 
 @pytest.mark.parametrize(
     "bad, message",
-    [({"dedup_distance_m": -1.0}, "dedup_distance_m"), ({"min_overlap_fraction": 0.0}, "min_overlap"),
-     ({"moved_volume_ratio_max": 0.5}, "moved_volume_ratio_max"), ({"confirm_cycles": 0}, "confirm"),
-     ({"apply_updates": True}, "needs model_path"), ({"journal_path": ""}, "journal_path"),
-     ({"object_types": ["box"], "container_types": ["box"]}, "both")],
+    [
+        ({"dedup_distance_m": -1.0}, "dedup_distance_m"),
+        ({"min_overlap_fraction": 0.0}, "min_overlap"),
+        ({"moved_volume_ratio_max": 0.5}, "moved_volume_ratio_max"),
+        ({"confirm_cycles": 0}, "confirm"),
+        ({"apply_updates": True}, "needs model_path"),
+        ({"journal_path": ""}, "journal_path"),
+        ({"object_types": ["box"], "container_types": ["box"]}, "both"),
+    ],
 )
 def test_validate_rejects_bad_values(bad, message):
     with pytest.raises(ValueError, match=message):
@@ -42,8 +47,14 @@ def test_validate_rejects_bad_values(bad, message):
 
 
 @pytest.mark.parametrize(
-    "bad", [{"nope": 1}, {"confirm_cycles": 1.5}, {"apply_updates": "yes"}, {"object_types": "box"},
-            {"dedup_distance_m": "far"}],
+    "bad",
+    [
+        {"nope": 1},
+        {"confirm_cycles": 1.5},
+        {"apply_updates": "yes"},
+        {"object_types": "box"},
+        {"dedup_distance_m": "far"},
+    ],
 )
 def test_from_dict_rejects_unknown_keys_and_wrong_types(bad):
     with pytest.raises(ValueError):

@@ -100,3 +100,18 @@ def test_journal_directory_is_created(tmp_path):
     path = tmp_path / "a" / "b" / "j.jsonl"
     write_docs(path, 1)
     assert len(read_journal(str(path)).records) == 1
+
+
+def test_wm_journal_cli_prints_documents_and_reports_a_torn_line(tmp_path, capsys):
+    from wm_json_bridge.cli import journal_main
+
+    path = tmp_path / "j.jsonl"
+    j = Journal(str(path))
+    j.append([{"type": "inconsistency", "event": "detected", "text": "object box_b3 missing"}])
+    j.close()
+    with open(path, "ab") as f:
+        f.write(b'{"seq": 2')
+    assert journal_main([str(path)]) == 0
+    out = capsys.readouterr()
+    assert "#1 inconsistency detected  object box_b3 missing" in out.out
+    assert "torn last line" in out.err

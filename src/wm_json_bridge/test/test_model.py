@@ -159,7 +159,9 @@ def test_translate_in_world_goes_through_the_parent_rotation(tiny):
     model = WorldModel.from_dict(tiny)
     before = model.world_transform("box_1")[:3, 3]
     model.translate_in_world("box_1", [0.1, 0.0, 0.0])
-    np.testing.assert_allclose(model.world_transform("box_1")[:3, 3], before + [0.1, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(
+        model.world_transform("box_1")[:3, 3], before + [0.1, 0, 0], atol=1e-12
+    )
 
 
 def test_save_and_reload_round_trip(tmp_path, example_path):

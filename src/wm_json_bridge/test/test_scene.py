@@ -57,8 +57,13 @@ def test_removing_a_rack_removes_what_is_on_it(example_path):
 
 @pytest.mark.parametrize(
     "remove, move, add",
-    [(["nope"], [], []), ([], ["nope:0,0,0"], []), ([], [], ["box_b1:ANC20:0,0,0"]),
-     ([], [], ["x:ANC20:0,0"]), ([], ["box_b1:1,2"], [])],
+    [
+        (["nope"], [], []),
+        ([], ["nope:0,0,0"], []),
+        ([], [], ["box_b1:ANC20:0,0,0"]),
+        ([], [], ["x:ANC20:0,0"]),
+        ([], ["box_b1:1,2"], []),
+    ],
 )
 def test_bad_edits_raise_clear_errors(example_path, remove, move, add):
     with pytest.raises(ValueError):
@@ -67,8 +72,20 @@ def test_bad_edits_raise_clear_errors(example_path, remove, move, add):
 
 def test_cli_writes_scene_yaml(tmp_path, example_path):
     out = tmp_path / "scene.yaml"
-    assert scene_main([example_path, "-o", str(out), "--remove", "box_b2",
-                       "--add-box", "box_new:0.3x0.2x0.1:1,-0.3,0.35"]) == 0
+    assert (
+        scene_main(
+            [
+                example_path,
+                "-o",
+                str(out),
+                "--remove",
+                "box_b2",
+                "--add-box",
+                "box_new:0.3x0.2x0.1:1,-0.3,0.35",
+            ]
+        )
+        == 0
+    )
     doc = yaml.safe_load(out.read_text())
     assert doc["frame_id"] == "world"
     ids = [o["id"] for o in doc["objects"]]

@@ -89,7 +89,10 @@ class Attributor:
             if not node.has_volume:
                 continue
             box = self.model.world_aabb(node.id)
-            if box.contains(point, self.config.attribution_tolerance_m) and box.volume < best_volume:
+            if (
+                box.contains(point, self.config.attribution_tolerance_m)
+                and box.volume < best_volume
+            ):
                 best, best_volume = node, box.volume
         return best
 

@@ -41,7 +41,7 @@ class Bridge:
         #: journal); the node publishes them like any other.
         self.startup_docs = self._journal_unrecorded_version()
 
-    # ---- start-up -------------------------------------------------------------------------------
+    # ---- start-up --------------------------------------------------------------------------
     def _versions_dir(self):
         if self.config.versions_dir:
             return os.path.expanduser(self.config.versions_dir)
@@ -86,7 +86,9 @@ class Bridge:
         model_version document; write that document now so the journal stays complete."""
         if self.model is None or not self.model.history:
             return []
-        recorded = {r["version"] for r in self.journal.records if r.get("type") == DOC_MODEL_VERSION}
+        recorded = {
+            r["version"] for r in self.journal.records if r.get("type") == DOC_MODEL_VERSION
+        }
         last = self.model.history[-1]
         if last["version"] in recorded:
             return []
@@ -100,11 +102,14 @@ class Bridge:
             "stamp": entry["stamp"],
             "applied": entry["applied"],
             "text": "World Model version %d: %s"
-            % (entry["version"], ", ".join("%s %s" % (a["action"], a["object_id"]) for a in entry["applied"])),
+            % (
+                entry["version"],
+                ", ".join("%s %s" % (a["action"], a["object_id"]) for a in entry["applied"]),
+            ),
             "written_at": _now_iso(),
         }
 
-    # ---- per cycle --------------------------------------------------------------------------------
+    # ---- per cycle ---------------------------------------------------------------------------
     def process(self, cycle):
         """Handles one detection cycle. Returns (documents written, warnings).
 
@@ -136,11 +141,15 @@ class Bridge:
 
     def _pair_moves(self, dets, unmatched, new_ids, atts):
         """Turns missing/exceeding pairs (new ones, or a new one with a live track) into moves."""
-        live = [t for t in self.tracker.tracks.values() if t.attribution.get("type") != "object_moved"]
+        live = [
+            t for t in self.tracker.tracks.values() if t.attribution.get("type") != "object_moved"
+        ]
         missing = [(new_ids[i], dets[i], atts[i]) for i in unmatched if dets[i].kind == MISSING]
         exceeding = [(new_ids[i], dets[i], atts[i]) for i in unmatched if dets[i].kind == EXCEEDING]
         new_keys = set(new_ids.values())
-        missing += [(t.track_id, t.detection, t.attribution) for t in live if t.detection.kind == MISSING]
+        missing += [
+            (t.track_id, t.detection, t.attribution) for t in live if t.detection.kind == MISSING
+        ]
         exceeding += [
             (t.track_id, t.detection, t.attribution) for t in live if t.detection.kind == EXCEEDING
         ]
@@ -211,7 +220,7 @@ class Bridge:
             return None
         return {"path": self.model_path, "version": self.model.version}
 
-    # ---- model updates ------------------------------------------------------------------------------
+    # ---- model updates -----------------------------------------------------------------------
     def _apply_confirmed(self, cycle):
         confirmed = [
             t
@@ -228,7 +237,9 @@ class Bridge:
                 entries.append(entry)
         if entries:
             work.version = self.model.version + 1
-            work.history.append({"version": work.version, "stamp": cycle.stamp_s, "applied": entries})
+            work.history.append(
+                {"version": work.version, "stamp": cycle.stamp_s, "applied": entries}
+            )
             path = versions.write_version(work, self._versions_dir(), self._model_stem())
         for t in confirmed:
             t.applied = True

@@ -51,9 +51,7 @@ class Aabb:
 
     def shrunk(self, margin):
         """The box moved inwards by ``margin`` [m] on every face (may become empty)."""
-        return Aabb(
-            tuple(a + margin for a in self.min), tuple(b - margin for b in self.max)
-        )
+        return Aabb(tuple(a + margin for a in self.min), tuple(b - margin for b in self.max))
 
     def distance_to(self, point):
         """Euclidean distance from a point to the box [m], 0 inside."""

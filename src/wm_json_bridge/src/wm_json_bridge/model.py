@@ -27,9 +27,7 @@ class WorldModelError(ValueError):
 
     def __init__(self, problems, source="world model"):
         self.problems = list(problems)
-        super().__init__(
-            "%s is invalid:\n  - %s" % (source, "\n  - ".join(self.problems))
-        )
+        super().__init__("%s is invalid:\n  - %s" % (source, "\n  - ".join(self.problems)))
 
 
 @dataclass
@@ -219,9 +217,7 @@ class WorldModel:
     def translate_in_world(self, node_id, delta):
         """Moves a node (and its subtree) by ``delta`` [m] expressed in the model frame."""
         node = self.nodes[node_id]
-        parent_rot = (
-            np.eye(3) if node.parent is None else self.world_transform(node.parent)[:3, :3]
-        )
+        parent_rot = np.eye(3) if node.parent is None else self.world_transform(node.parent)[:3, :3]
         local = parent_rot.T @ np.asarray(delta, dtype=float)
         self.set_origin(node_id, np.asarray(node.xyz) + local)
 
@@ -304,7 +300,7 @@ def _cycle_problems(by_id):
             seen.append(cur)
             cur = by_id[cur].parent
         if cur is not None and cur in seen:
-            cycle = seen[seen.index(cur):]
+            cycle = seen[seen.index(cur) :]
             key = frozenset(cycle)
             if key not in reported:
                 reported.add(key)

@@ -207,9 +207,7 @@ def _greedy_boxes(free, shape):
 
 
 def _row_free(free, used, irange, jrange, krange):
-    return all(
-        free[c] and c not in used for c in itertools.product(irange, jrange, krange)
-    )
+    return all(free[c] and c not in used for c in itertools.product(irange, jrange, krange))
 
 
 def _merged_box(cuts, b):

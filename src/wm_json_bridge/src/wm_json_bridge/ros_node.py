@@ -75,7 +75,9 @@ class BridgeNode:
         try:
             docs, warnings = self.bridge.process(cycle_from_msg(msg, source))
         except OSError as e:
-            rospy.logerr_throttle(5.0, "wm_json_bridge: journal write failed, cycle dropped: %s" % e)
+            rospy.logerr_throttle(
+                5.0, "wm_json_bridge: journal write failed, cycle dropped: %s" % e
+            )
             return
         for w in warnings:
             rospy.logwarn_throttle(5.0, "wm_json_bridge: %s" % w)
