@@ -95,14 +95,16 @@ def cast_rays(primitives, world_from_optical, rays, cfg):
     """
     h, w = rays.shape[:2]
     hits = RayHits(np.full((h, w), np.inf), np.full((h, w), -1, dtype=np.int32), np.zeros((h, w)))
+    # One contiguous array per component: numpy is much faster on these than on (..., 3).
+    comps = [np.ascontiguousarray(rays[..., a]) for a in range(3)]
     for i, prim in enumerate(primitives):
         window = _pixel_window(prim, world_from_optical, cfg, h, w)
         if window is None:
             continue
         r0, r1, c0, c1 = window
-        _cast_box(prim, world_from_optical, rays[r0:r1, c0:c1], i,
-                  hits.depth_m[r0:r1, c0:c1], hits.index[r0:r1, c0:c1],
-                  hits.cos_incidence[r0:r1, c0:c1])
+        win = (slice(r0, r1), slice(c0, c1))
+        _cast_box(prim, world_from_optical, [c[win] for c in comps], i,
+                  hits.depth_m[win], hits.index[win], hits.cos_incidence[win])
     return hits
 
 
@@ -131,26 +133,36 @@ def _pixel_window(prim, world_from_optical, cfg, h, w, margin_px=3):
     return r0, r1, c0, c1
 
 
-def _cast_box(prim, world_from_optical, rays, index, depth, owner, cos_inc):
-    """Slab test of one box against a window of rays; updates depth/owner/cos_inc in place."""
+def _cast_box(prim, world_from_optical, ray_comps, index, depth, owner, cos_inc):
+    """Slab test of one box against a window of rays; updates depth/owner/cos_inc in place.
+
+    ray_comps: [x, y, z] arrays of the window's ray directions in the optical frame.
+    """
     box_rot, box_t = prim.pose[:3, :3], prim.pose[:3, 3]
     to_box = box_rot.T @ world_from_optical[:3, :3]
     origin = box_rot.T @ (world_from_optical[:3, 3] - box_t)
-    d = rays @ to_box.T
-    half = prim.half_extents_m
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = 1.0 / d
-        t1 = (-half - origin) * inv
-        t2 = (half - origin) * inv
-    t_near = np.minimum(t1, t2)
-    t_enter = t_near.max(axis=-1)
-    t_exit = np.maximum(t1, t2).min(axis=-1)
+    rx, ry, rz = ray_comps
+    t_enter = t_exit = axis = None
+    for a in range(3):
+        d = to_box[a, 0] * rx + to_box[a, 1] * ry + to_box[a, 2] * rz
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv = 1.0 / d
+            t1 = (-prim.half_extents_m[a] - origin[a]) * inv
+            t2 = (prim.half_extents_m[a] - origin[a]) * inv
+        near, far = np.minimum(t1, t2), np.maximum(t1, t2)
+        if a == 0:
+            t_enter, t_exit, axis = near, far, np.zeros(near.shape, dtype=np.int8)
+        else:
+            later = near > t_enter
+            t_enter = np.where(later, near, t_enter)
+            axis[later] = a
+            t_exit = np.minimum(t_exit, far)
     closer = (t_enter <= t_exit) & (t_enter > 0) & (t_enter < depth)
     if not closer.any():
         return
-    axis = t_near.argmax(axis=-1)
-    d_axis = np.take_along_axis(d, axis[..., None], axis=-1)[..., 0]
-    cos = np.abs(d_axis) / np.linalg.norm(d, axis=-1)
+    # Incidence only where the box wins: |normal . ray| / |ray|, normal = the entry slab's axis.
+    sel = np.stack([rx[closer], ry[closer], rz[closer]], axis=-1)
+    d_axis = np.einsum("ij,ij->i", sel, to_box[axis[closer]])
     depth[closer] = t_enter[closer]
     owner[closer] = index
-    cos_inc[closer] = cos[closer]
+    cos_inc[closer] = np.abs(d_axis) / np.sqrt(np.einsum("ij,ij->i", sel, sel))

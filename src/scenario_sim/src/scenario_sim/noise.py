@@ -78,7 +78,8 @@ def lateral_jitter(cfg, shape, rng):
     """Per-pixel (H, W, 2) ray offsets [px] for lateral noise, or None when switched off."""
     if cfg.lateral_sigma_px <= 0:
         return None
-    return rng.normal(0.0, cfg.lateral_sigma_px, size=tuple(shape) + (2,))
+    # float32 halves the cost of the largest random draw of a frame; sub-pixel offsets need no more.
+    return cfg.lateral_sigma_px * rng.standard_normal(tuple(shape) + (2,), dtype=np.float32)
 
 
 def edge_mask(depth_m, jump_m):

@@ -11,7 +11,7 @@ import numpy as np
 
 from .geometry import invert, look_at_optical, make_transform, rpy_to_matrix
 
-# camera_link (x forward, z up) -> *_optical_frame (z forward, x right, y down), as in openni2_launch.
+# camera_link (x fwd, z up) -> *_optical_frame (z fwd, x right, y down), as openni2_launch has.
 OPTICAL_FROM_LINK_RPY = (-np.pi / 2, 0.0, -np.pi / 2)
 
 

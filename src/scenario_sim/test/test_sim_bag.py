@@ -1,6 +1,7 @@
 """make_scenario output: the bag has the OpenNI2 topics, types and frames, its tf chain resolves
 to the pose the renderer used, the depth lands on the scene, and the ground truth matches."""
 import io
+import os
 
 import numpy as np
 import pytest
@@ -19,6 +20,8 @@ from scenario_sim.scenario import Scenario, ScenarioConfig
 from scenario_sim.scene import load_scene
 from scenario_sim.trajectory import TrajectoryConfig
 
+EXAMPLE_SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                             "config", "scenes", "one_rack.yaml")
 OPTICAL = "camera_rgb_optical_frame"
 EXPECTED_TYPES = {
     "/camera/rgb/image_raw": "sensor_msgs/Image",
@@ -33,7 +36,6 @@ EXPECTED_TYPES = {
 @pytest.fixture(scope="module", params=["arm", "aisle"])
 def recording(request, tmp_path_factory):
     out = tmp_path_factory.mktemp(request.param) / "rec.bag"
-    from conftest import EXAMPLE_SCENE
     rc = main([EXAMPLE_SCENE, "--trajectory", request.param, "--out", str(out), "--frames", "4",
                "--duration", "3", "--seed", "5", "--quiet"])
     assert rc == 0
@@ -80,8 +82,9 @@ def test_bag_has_the_openni2_topics_and_types(recording):
 def test_tf_static_is_recorded_latched_like_a_static_broadcaster(recording):
     _, path = recording
     with rosbag.Bag(str(path)) as bag:
-        (_, _, _, header), = bag.read_messages(topics=["/tf_static"],
-                                                return_connection_header=True)
+        records = list(bag.read_messages(topics=["/tf_static"], return_connection_header=True))
+    assert len(records) == 1
+    header = records[0][3]
     assert header["latching"] in ("1", b"1")   # bytes when read back from the file
 
 
@@ -117,14 +120,12 @@ def test_tf_chain_resolves_from_world_to_the_optical_frame_at_every_image(record
 def test_ground_truth_file_matches_the_scene(recording):
     _, path = recording
     truth = yaml.safe_load(open(str(path).replace(".bag", "_truth.yaml")))
-    from conftest import EXAMPLE_SCENE
     assert truth["objects"] == load_scene(EXAMPLE_SCENE).ground_truth()
     assert truth["seed"] == 5 and truth["frame_id"] == "world"
     assert len(truth["calibration_error"]["translation_m"]) == 3
 
 
 def _ideal_scenario(kind, calibration_error):
-    from conftest import EXAMPLE_SCENE
     cfg = ScenarioConfig(frames=3, calibration_error=calibration_error, seed=9,
                          trajectory=TrajectoryConfig(kind=kind, duration_s=2.0),
                          noise=DepthNoiseConfig.ideal())
@@ -169,7 +170,6 @@ def test_calibration_error_shifts_the_rendered_pose_but_not_the_tf():
 
 
 def test_same_seed_gives_the_same_bag_content(tmp_path):
-    from conftest import EXAMPLE_SCENE
     paths = [tmp_path / f"r{i}.bag" for i in range(2)]
     for p in paths:
         assert main([EXAMPLE_SCENE, "--out", str(p), "--frames", "2", "--duration", "1",
