@@ -13,6 +13,7 @@ attribution_tolerance_m: 0.05     # model boxes grown by this when matching [m] 
 min_overlap_fraction: 0.3         # share of a missing's bounds inside an object to name it (0..1]
 moved_max_distance_m: 1.0         # missing + exceeding farther apart than this are no "moved" pair [m]
 moved_volume_ratio_max: 3.0       # ... nor if their bounds' volumes differ by more than this factor
+merge_exceeding_gap_m: 0.05       # regions mode: exceedings this close are one object [m]; 0 = off
 
 # --- deduplication across detection cycles ------------------------------------------------------------
 dedup_distance_m: 0.15            # same inconsistency if centres within this [m] ...

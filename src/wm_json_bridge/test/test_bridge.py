@@ -173,3 +173,26 @@ def test_moved_object_is_moved_in_the_next_version(tmp_path, example_path):
     assert docs[-1]["applied"][0]["action"] == "move"
     moved = WorldModel.load(docs[-1]["path"]).world_aabb("box_b3").center
     assert moved[0] == pytest.approx(0.6)
+
+
+def test_regions_mode_merges_one_object_split_across_free_regions(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08), region_id="rack_r1_l0_free_1")
+    right = det(EXCEEDING, (0.79, -0.3, 0.45), (0.05, 0.1, 0.08), region_id="rack_r1_l0_free_3")
+    far = det(EXCEEDING, (2.6, -0.3, 1.2), (0.05, 0.05, 0.05))
+    docs, _ = b.process(cycle(1, [left, right, far]))
+    assert len(docs) == 2
+    merged = docs[0]
+    assert merged["bounds"]["min"][0] == pytest.approx(0.6)
+    assert merged["bounds"]["max"][0] == pytest.approx(0.84)
+    assert merged["volume_m3"] == pytest.approx(left.volume_m3 + right.volume_m3)
+    assert merged["region"] == {"id": "", "name": "rack_r1_l0_free_1+rack_r1_l0_free_3"}
+    assert merged["attribution"]["rack_id"] == "rack_r1"
+
+
+def test_octree_mode_does_not_merge(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08))
+    right = det(EXCEEDING, (0.79, -0.3, 0.45), (0.05, 0.1, 0.08))
+    docs, _ = b.process(Cycle(1.0, "world", [left, right], mode="octree"))
+    assert len(docs) == 2

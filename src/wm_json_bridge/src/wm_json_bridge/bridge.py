@@ -13,7 +13,7 @@ import os
 
 from . import versions
 from .attribution import Attributor, moved_attribution
-from .detections import EXCEEDING, MISSING, Detection
+from .detections import EXCEEDING, MISSING, Detection, merge_touching
 from .journal import Journal
 from .model import WorldModel
 from .tracking import Track, Tracker
@@ -123,6 +123,8 @@ class Bridge:
                 warnings.append("dropped an inconsistency: %s" % "; ".join(problems))
             else:
                 dets.append(det)
+        if cycle.mode == "regions" and self.config.merge_exceeding_gap_m > 0:
+            dets = merge_touching(dets, self.config.merge_exceeding_gap_m)
         matches, unmatched, ending = self.tracker.match(dets)
         base = self.journal.next_seq
         new_ids = {i: base + n for n, i in enumerate(unmatched)}
@@ -174,7 +176,11 @@ class Bridge:
             "volume_m3": det.volume_m3,
             "bounds": {"min": _vec(det.min), "max": _vec(det.max)},
             "cell_count": det.cell_count,
-            "region": {"id": det.region_id, "name": det.region_name} if det.region_id else None,
+            "region": (
+                {"id": det.region_id, "name": det.region_name}
+                if det.region_id or det.region_name
+                else None
+            ),
             "frame_id": cycle.frame_id,
             "stamp": cycle.stamp_s,
             "first_seen": cycle.stamp_s,

@@ -29,6 +29,10 @@ class BridgeConfig:
     #: ... nor when their bounds' volumes differ by more than this factor (bounds, not cell
     #: volume: an octree only holds a box's visible surfaces, a region holds the whole box).
     moved_volume_ratio_max: float = 3.0
+    #: Regions mode: exceedings whose bounds are this close on every axis are one object (the
+    #: detector reports each free region's cells apart; adjacent free regions are 2 x the region
+    #: margin apart) [m]; 0 disables.
+    merge_exceeding_gap_m: float = 0.05
     #: An inconsistency in this cycle is the same as one of the previous cycle (not re-reported)
     #: when the kind and region agree and the centres are within this distance [m] ...
     dedup_distance_m: float = 0.15
@@ -47,7 +51,12 @@ class BridgeConfig:
         """Raises ValueError naming the first bad parameter."""
         _check(bool(self.journal_path), "journal_path must not be empty")
         _check(bool(self.robot_id), "robot_id must not be empty")
-        for name in ("attribution_tolerance_m", "dedup_distance_m", "moved_max_distance_m"):
+        for name in (
+            "attribution_tolerance_m",
+            "merge_exceeding_gap_m",
+            "dedup_distance_m",
+            "moved_max_distance_m",
+        ):
             v = getattr(self, name)
             _check(math.isfinite(v) and v >= 0, "%s must be finite and >= 0, got %r" % (name, v))
         _check(

@@ -58,3 +58,66 @@ class Cycle:
     missing_ratio: float = 0.0
     volume_threshold_m3: float = 0.0
     source_node: str = ""
+
+
+def merge_touching(dets, gap_m):
+    """Merges exceeding detections whose bounds are within ``gap_m`` [m] of each other on every
+    axis (transitively) into one detection each; other detections pass unchanged.
+
+    Why: in regions mode the detector clusters the occupied cells of each free region separately,
+    so one new box standing across two free regions arrives as two exceedings. The merged
+    detection has the summed volume and cell count, the union of the bounds, the volume-weighted
+    centre, no region id and the merged region ids as its region name.
+    """
+    exc = [d for d in dets if d.kind == EXCEEDING]
+    first_of = {id(g[0]): g for g in _touching_groups(exc, gap_m)}
+    merged_away = {id(d) for g in first_of.values() for d in g[1:]}
+    out = []  # input order kept: a merged group sits where its first member was
+    for d in dets:
+        if id(d) in first_of:
+            g = first_of[id(d)]
+            out.append(g[0] if len(g) == 1 else _merged(g))
+        elif id(d) not in merged_away:
+            out.append(d)
+    return out
+
+
+def _touching_groups(dets, gap_m):
+    parent = list(range(len(dets)))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i in range(len(dets)):
+        for j in range(i + 1, len(dets)):
+            if all(
+                dets[i].min[a] - gap_m <= dets[j].max[a]
+                and dets[j].min[a] - gap_m <= dets[i].max[a]
+                for a in range(3)
+            ):
+                parent[find(i)] = find(j)
+    groups = {}
+    for i in range(len(dets)):
+        groups.setdefault(find(i), []).append(dets[i])
+    return list(groups.values())
+
+
+def _merged(group):
+    vol = sum(d.volume_m3 for d in group)
+    if vol > 0:
+        center = tuple(sum(d.center[a] * d.volume_m3 for d in group) / vol for a in range(3))
+    else:
+        center = tuple(sum(d.center[a] for d in group) / len(group) for a in range(3))
+    return Detection(
+        kind=EXCEEDING,
+        center=center,
+        volume_m3=vol,
+        min=tuple(min(d.min[a] for d in group) for a in range(3)),
+        max=tuple(max(d.max[a] for d in group) for a in range(3)),
+        cell_count=sum(d.cell_count for d in group),
+        region_id="",
+        region_name="+".join(d.region_id or d.region_name for d in group),
+    )
