@@ -119,3 +119,12 @@ def test_floor_not_in_ground_truth(example_scene_path):
     assert "floor" not in ids
     assert np.all([len(o["aabb"]["min"]) == 3 for o in load_scene(example_scene_path)
                    .ground_truth()])
+
+
+def test_every_scene_in_config_scenes_parses(example_scene_path):
+    import glob
+    import os
+    paths = glob.glob(os.path.join(os.path.dirname(example_scene_path), "*.yaml"))
+    assert len(paths) >= 3
+    for path in paths:
+        assert load_scene(path).objects, path
