@@ -11,6 +11,7 @@ add_library(scd_builder
   src/builder/morton_update.cpp
   src/builder/octree_file.cpp
   src/builder/searchable_space.cpp
+  src/builder/yaml_param_source.cpp
 )
 target_link_libraries(scd_builder ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
 
@@ -32,3 +33,27 @@ endif()
 # Benchmark (bench/run_builder.sh): synthetic rack frames, ours vs liboctomap's insertPointCloud.
 add_executable(bench_builder bench/builder/bench_builder.cpp bench/builder/synthetic_rack.cpp)
 target_link_libraries(bench_builder scd_builder)
+
+# ROS glue: PointCloud2 conversion and the node class (topics, tf filter, services).
+add_library(scd_builder_ros
+  src/builder/cloud_conversion.cpp
+  src/builder/octree_builder.cpp
+)
+add_dependencies(scd_builder_ros ${catkin_EXPORTED_TARGETS})
+target_link_libraries(scd_builder_ros scd_builder scd_ros_conversions ${catkin_LIBRARIES})
+
+add_executable(octree_builder_node src/builder/octree_builder_node.cpp)
+target_link_libraries(octree_builder_node scd_builder_ros)
+
+install(TARGETS scd_builder_ros octree_builder_node bench_builder
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(scd_rostest_octree_builder_node test/builder/octree_builder_node.test
+    test/builder/octree_builder_node_rostest.cpp)
+  target_link_libraries(scd_rostest_octree_builder_node scd_ros_conversions ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+endif()

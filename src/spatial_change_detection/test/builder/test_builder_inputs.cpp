@@ -7,7 +7,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include "spatial_change_detection/builder/builder_params.h"
 #include "spatial_change_detection/builder/depth_to_points.h"
@@ -36,45 +35,6 @@ std::string writeTemp(const std::string& name, const std::string& text)
   return path;
 }
 
-/** Serves values from a YAML file (nested maps flattened to "a/b") and records every name asked. */
-class YamlSource : public sb::ParamSource
-{
-public:
-  explicit YamlSource(const std::string& path) { flatten(YAML::LoadFile(path), ""); }
-  double getDouble(const std::string& n, double f) override { return get<double>(n, f); }
-  int getInt(const std::string& n, int f) override { return get<int>(n, f); }
-  bool getBool(const std::string& n, bool f) override { return get<bool>(n, f); }
-  std::string getString(const std::string& n, const std::string& f) override { return get<std::string>(n, f); }
-  std::vector<double> getDoubleList(const std::string& n, const std::vector<double>& f) override
-  {
-    return get<std::vector<double>>(n, f);
-  }
-  std::set<std::string> asked, present;
-
-private:
-  void flatten(const YAML::Node& node, const std::string& prefix)
-  {
-    for (const auto& kv : node)
-    {
-      const std::string name = prefix + kv.first.as<std::string>();
-      if (kv.second.IsMap())
-        flatten(kv.second, name + "/");
-      else
-      {
-        values_[name] = kv.second;
-        present.insert(name);
-      }
-    }
-  }
-  template <class T>
-  T get(const std::string& name, const T& fallback)
-  {
-    asked.insert(name);
-    auto it = values_.find(name);
-    return it == values_.end() ? fallback : it->second.template as<T>();
-  }
-  std::map<std::string, YAML::Node> values_;
-};
 }  // namespace
 
 TEST(DepthToPoints, FlatImageGivesPinholeRaysAndSkipsZeros)
@@ -123,9 +83,9 @@ TEST(SearchableSpace, LoadsTheSharedFormatAndRejectsBadBoxes)
 
 TEST(BuilderParams, ConfigFileListsExactlyTheParametersTheNodeReads)
 {
-  YamlSource src(std::string(SCD_PACKAGE_DIR) + "/config/builder.yaml");
+  sb::YamlParamSource src(std::string(SCD_PACKAGE_DIR) + "/config/builder.yaml");
   const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
-  EXPECT_EQ(src.present, src.asked) << "config/builder.yaml and readBuilderNodeConfig disagree";
+  EXPECT_EQ(src.presentNames(), src.askedNames()) << "config/builder.yaml and readBuilderNodeConfig disagree";
   const sb::BuilderNodeConfig defaults;
   EXPECT_EQ(c.frame_id, defaults.frame_id);
   EXPECT_DOUBLE_EQ(c.integrator.resolution_m, defaults.integrator.resolution_m);
@@ -139,16 +99,16 @@ TEST(BuilderParams, SearchableSpaceFileBecomesTheCropBoxAndFramesMustMatch)
                                                         writeTemp("ss.yaml", "frame_id: world\nmin: [0, 0, 0]\n"
                                                                              "max: [1, 2, 3]\n") +
                                                         "\n");
-  YamlSource src(yaml);
+  sb::YamlParamSource src(yaml);
   const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
   ASSERT_TRUE(c.integrator.crop.has_value());
   EXPECT_FLOAT_EQ(c.integrator.crop->max.z(), 3.f);
-  YamlSource other(writeTemp("params_map.yaml", "frame_id: map\nsearchable_space_file: " +
+  sb::YamlParamSource other(writeTemp("params_map.yaml", "frame_id: map\nsearchable_space_file: " +
                                                     writeTemp("ss2.yaml", "frame_id: world\nmin: [0, 0, 0]\n"
                                                                           "max: [1, 2, 3]\n") +
                                                     "\n"));
   EXPECT_THROW(sb::readBuilderNodeConfig(other), std::invalid_argument);
-  YamlSource half(writeTemp("params_half.yaml", "searchable_space:\n  min: [0, 0, 0]\n  max: []\n"));
+  sb::YamlParamSource half(writeTemp("params_half.yaml", "searchable_space:\n  min: [0, 0, 0]\n  max: []\n"));
   EXPECT_THROW(sb::readBuilderNodeConfig(half), std::invalid_argument);
 }
 

@@ -6,6 +6,8 @@
 #ifndef SPATIAL_CHANGE_DETECTION_BUILDER_BUILDER_PARAMS_H
 #define SPATIAL_CHANGE_DETECTION_BUILDER_BUILDER_PARAMS_H
 
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,33 @@ public:
   virtual bool getBool(const std::string& name, bool fallback) = 0;
   virtual std::string getString(const std::string& name, const std::string& fallback) = 0;
   virtual std::vector<double> getDoubleList(const std::string& name, const std::vector<double>& fallback) = 0;
+};
+
+/**
+ * Parameters from a YAML file laid out like config/builder.yaml (nested maps = namespaces).
+ * Records which names were asked for, so tests can compare the file with what the code reads.
+ */
+class YamlParamSource : public ParamSource
+{
+public:
+  /** @throws std::runtime_error if the file cannot be read or is not a YAML mapping. */
+  explicit YamlParamSource(const std::string& path);
+  ~YamlParamSource() override;
+  double getDouble(const std::string& name, double fallback) override;
+  int getInt(const std::string& name, int fallback) override;
+  bool getBool(const std::string& name, bool fallback) override;
+  std::string getString(const std::string& name, const std::string& fallback) override;
+  std::vector<double> getDoubleList(const std::string& name, const std::vector<double>& fallback) override;
+  /** Names ("a/b") of every scalar or list in the file. */
+  std::set<std::string> presentNames() const;
+  /** Names asked for so far. */
+  const std::set<std::string>& askedNames() const { return asked_; }
+
+private:
+  struct Values;
+  std::unique_ptr<Values> values_;
+  std::set<std::string> asked_;
+  std::string path_;
 };
 
 /**

@@ -1,0 +1,76 @@
+/**
+ * @file octree_builder.h
+ * @brief The ROS side of octree_builder_node: what octomap_server does for mapping, on scd_builder.
+ *
+ * Subscribes:  cloud_in (sensor_msgs/PointCloud2), through a tf2 message filter to ~frame_id
+ * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz)
+ * Services:    ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt),
+ *              ~reset (std_srvs/Empty; clears the map)
+ */
+#ifndef SPATIAL_CHANGE_DETECTION_BUILDER_OCTREE_BUILDER_H
+#define SPATIAL_CHANGE_DETECTION_BUILDER_OCTREE_BUILDER_H
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include <message_filters/subscriber.h>
+#include <octomap/OcTree.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "spatial_change_detection/builder/builder_params.h"
+#include "spatial_change_detection/builder/fast_integrator.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+class OctreeBuilder
+{
+public:
+  /**
+   * @param nh   topics (cloud_in, octomap_binary, octomap_full) are relative to it
+   * @param pnh  private namespace: services and the ~save_path param
+   */
+  OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const BuilderNodeConfig& config);
+
+  /** Writes the map to the configured save_path (for save_on_shutdown). @return success. */
+  bool saveToConfiguredPath();
+
+  std::size_t droppedClouds() const { return dropped_; }
+
+private:
+  void onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud);
+  void onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud, tf2_ros::filter_failure_reasons::FilterFailureReason why);
+  void onPublishTimer(const ros::TimerEvent&);
+  void publishMaps();
+  bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+
+  BuilderNodeConfig config_;
+  ros::NodeHandle nh_, pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  message_filters::Subscriber<sensor_msgs::PointCloud2> cloud_sub_;
+  tf2_ros::MessageFilter<sensor_msgs::PointCloud2> tf_filter_;
+  FastIntegrator integrator_;
+  std::unique_ptr<octomap::OcTree> tree_;
+  octomap::Pointcloud points_;  // reused between clouds
+  ros::Publisher binary_pub_, full_pub_;
+  ros::ServiceServer save_srv_, reset_srv_;
+  ros::Timer publish_timer_;
+  ros::Time last_stamp_;
+  std::size_t dropped_ = 0, integrated_ = 0;
+  bool dirty_ = true;  // map changed since the last publication
+};
+
+}  // namespace builder
+}  // namespace spatial_change_detection
+
+#endif  // SPATIAL_CHANGE_DETECTION_BUILDER_OCTREE_BUILDER_H

@@ -1,0 +1,156 @@
+#include "spatial_change_detection/builder/octree_builder.h"
+
+#include <octomap_compat_msgs/Octomap.h>
+
+#include "spatial_change_detection/builder/cloud_conversion.h"
+#include "spatial_change_detection/builder/octree_file.h"
+#include "spatial_change_detection/octomap_conversions.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+namespace
+{
+const char* reasonText(tf2_ros::filter_failure_reasons::FilterFailureReason why)
+{
+  switch (why)
+  {
+    case tf2_ros::filter_failure_reasons::OutTheBack:
+      return "older than the tf buffer";
+    case tf2_ros::filter_failure_reasons::EmptyFrameID:
+      return "empty frame_id";
+    default:
+      return "no transform arrived in time (queue full)";
+  }
+}
+}  // namespace
+
+OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const BuilderNodeConfig& config)
+  : config_(config)
+  , nh_(nh)
+  , pnh_(pnh)
+  , tf_listener_(tf_buffer_, nh)
+  , cloud_sub_(nh, "cloud_in", 5)
+  , tf_filter_(cloud_sub_, tf_buffer_, config.frame_id, config.tf_queue_size, nh)
+  , integrator_(config.integrator)
+  , tree_(integrator_.makeTree())
+{
+  tf_filter_.registerCallback(&OctreeBuilder::onCloud, this);
+  tf_filter_.registerFailureCallback(
+      [this](const sensor_msgs::PointCloud2ConstPtr& c, tf2_ros::filter_failure_reasons::FilterFailureReason why) {
+        onDropped(c, why);
+      });
+  binary_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_binary", 1, true);
+  full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
+  save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
+  reset_srv_ = pnh_.advertiseService("reset", &OctreeBuilder::onReset, this);
+  if (config_.publish_rate_hz > 0.)
+    publish_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.publish_rate_hz), &OctreeBuilder::onPublishTimer, this);
+  publishMaps();  // latched empty map: subscribers know the builder is up and its resolution
+  ROS_INFO("octree_builder: listening on %s; %s", cloud_sub_.getTopic().c_str(), config_.toString().c_str());
+}
+
+void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
+{
+  geometry_msgs::TransformStamped t;
+  try
+  {
+    t = tf_buffer_.lookupTransform(config_.frame_id, cloud->header.frame_id, cloud->header.stamp);
+  }
+  catch (const tf2::TransformException& e)
+  {
+    ++dropped_;
+    ROS_WARN_THROTTLE(5.0, "octree_builder: dropped %zu cloud(s) so far: %s", dropped_, e.what());
+    return;
+  }
+  try
+  {
+    cloudToPoints(*cloud, toPose(t.transform), &points_);
+    const auto& o = t.transform.translation;
+    const IntegrationStats s = integrator_.integrate(points_, octomap::point3d(o.x, o.y, o.z), *tree_);
+    ++integrated_;
+    dirty_ = true;
+    last_stamp_ = cloud->header.stamp;
+    ROS_DEBUG("octree_builder: cloud %zu: %zu points, %zu endpoint voxels, %zu free, %.1f ms", integrated_,
+              s.input_points, s.unique_endpoints, s.free_updates, s.prepare_ms + s.cast_ms + s.sort_ms + s.update_ms);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR_THROTTLE(5.0, "octree_builder: skipped a cloud from '%s': %s", cloud->header.frame_id.c_str(), e.what());
+    return;
+  }
+  if (config_.publish_rate_hz <= 0.)
+    publishMaps();
+}
+
+void OctreeBuilder::onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud,
+                              tf2_ros::filter_failure_reasons::FilterFailureReason why)
+{
+  ++dropped_;
+  ROS_WARN_THROTTLE(5.0, "octree_builder: dropped %zu cloud(s) so far: no transform from '%s' to '%s' at t=%.3f (%s)",
+                    dropped_, cloud->header.frame_id.c_str(), config_.frame_id.c_str(), cloud->header.stamp.toSec(),
+                    reasonText(why));
+}
+
+void OctreeBuilder::onPublishTimer(const ros::TimerEvent&)
+{
+  if (dirty_)
+    publishMaps();
+}
+
+void OctreeBuilder::publishMaps()
+{
+  octomap_compat_msgs::Octomap msg;
+  msg.header.frame_id = config_.frame_id;
+  msg.header.stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  std::string error;
+  if (treeToMsg(*tree_, true, &msg, &error))
+    binary_pub_.publish(msg);
+  else
+    ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the binary map: %s", error.c_str());
+  if (treeToMsg(*tree_, false, &msg, &error))
+    full_pub_.publish(msg);
+  else
+    ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the full map: %s", error.c_str());
+  dirty_ = false;
+}
+
+bool OctreeBuilder::saveToConfiguredPath()
+{
+  std::string error;
+  if (!saveOctree(*tree_, config_.save_path, &error))
+  {
+    ROS_ERROR("octree_builder: %s", error.c_str());
+    return false;
+  }
+  ROS_INFO("octree_builder: saved %zu nodes to %s", tree_->size(), config_.save_path.c_str());
+  return true;
+}
+
+bool OctreeBuilder::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
+{
+  // Read at call time, so `rosparam set ~save_path` picks the next file without a restart.
+  const std::string path = pnh_.param("save_path", config_.save_path);
+  std::string error;
+  res.success = saveOctree(*tree_, path, &error);
+  res.message = res.success ? path : error;
+  if (res.success)
+    ROS_INFO("octree_builder: saved %zu nodes (%zu clouds) to %s", tree_->size(), integrated_, path.c_str());
+  else
+    ROS_ERROR("octree_builder: ~save failed: %s", error.c_str());
+  return true;
+}
+
+bool OctreeBuilder::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  tree_->clear();
+  integrated_ = 0;
+  dirty_ = true;
+  publishMaps();
+  ROS_INFO("octree_builder: map reset");
+  return true;
+}
+
+}  // namespace builder
+}  // namespace spatial_change_detection

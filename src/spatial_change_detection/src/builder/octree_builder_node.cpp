@@ -1,0 +1,28 @@
+// octree_builder_node: point clouds + tf -> OctoMap (see octree_builder.h for the ROS API).
+#include <ros/ros.h>
+
+#include "spatial_change_detection/builder/octree_builder.h"
+#include "spatial_change_detection/builder/ros_param_source.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "octree_builder");
+  ros::NodeHandle nh, pnh("~");
+  namespace sb = spatial_change_detection::builder;
+  sb::BuilderNodeConfig config;
+  try
+  {
+    sb::RosParamSource params(pnh);
+    config = sb::readBuilderNodeConfig(params);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("octree_builder: bad parameters: %s", e.what());
+    return 1;
+  }
+  sb::OctreeBuilder builder(nh, pnh, config);
+  ros::spin();
+  if (config.save_on_shutdown)
+    return builder.saveToConfiguredPath() ? 0 : 1;
+  return 0;
+}
