@@ -19,7 +19,8 @@ from scd_eval.tools import Pipeline, ToolError, write_json  # noqa: E402
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--sets", default="repro", help="comma list of: repro (default)")
+    p.add_argument("--sets", default="repro,second,mosd",
+                   help="comma list of: repro, second, mosd (default: all three)")
     p.add_argument("--frames", type=int, default=60, help="rendered frames per recording")
     p.add_argument("--resolution", choices=("qvga", "vga"), default="vga")
     p.add_argument("--no-grid", action="store_true", help="default parameters only")
@@ -42,8 +43,11 @@ def progress(total):
 
 def run_set(pipe, ds, tick):
     """(recordings, pair results, scores, margin) of one data set."""
-    recs = bench.record(pipe, ds, tick)
-    results = bench.detect_pairs(pipe, ds, recs, tick)
+    steps = bench
+    if ds.name.startswith("real/"):
+        from scd_eval import mosd_bench as steps
+    recs = steps.record(pipe, ds, tick)
+    results = steps.detect_pairs(pipe, ds, recs, tick)
     margin = bench.margin_m(recs)
     return recs, results, bench.score_results(results, margin), margin
 
@@ -51,6 +55,7 @@ def run_set(pipe, ds, tick):
 def write_set_report(out, ds, results, scores, margin, lines):
     """Markdown sections, ROC PNGs and the pair picture of one data set."""
     tag = ds.name
+    stem = tag.replace("/", "_")
     lines += [f"## {tag}", "",
               f"{len(ds.scenes)} recordings ({ds.trajectory}, {ds.frames} frames, "
               f"{ds.resolution.upper()}), {len(ds.pairs)} ordered pairs; matching margin "
@@ -59,7 +64,7 @@ def write_set_report(out, ds, results, scores, margin, lines):
               report.volume_table(scores), ""]
     if ds.with_grid:
         for kind in report.CLASSES:
-            png = f"roc_{tag}_{kind}.png"
+            png = f"roc_{stem}_{kind}.png"
             plots.roc(scores, kind, os.path.join(out, png), f"{tag}: {kind} (ROC)")
             lines += [f"### Grid (Table 9), {kind}", "", report.grid_table(scores, kind), "",
                       f"![ROC {kind}]({png})", ""]
@@ -68,7 +73,7 @@ def write_set_report(out, ds, results, scores, margin, lines):
               report.pair_table(bench.per_pair_scores(results, margin), t7), ""]
     if results:
         pick = max(results, key=lambda r: sum(r.truth.counts()[:2]))   # the busiest pair
-        png = f"pair_{tag}.png"
+        png = f"pair_{stem}.png"
         plots.pair_view(pick.truth, pick.detections[grid.DEFAULT], os.path.join(out, png),
                         f"{tag}: {pick.model} → {pick.target}, default parameters")
         lines += [f"![pair {pick.model} → {pick.target}]({png})", ""]
@@ -79,12 +84,16 @@ def main(argv=None):
     sets = []
     for name in args.sets.split(","):
         if name == "repro":
-            ds = datasets.repro(args.frames, args.resolution)
+            sets.append(datasets.repro(args.frames, args.resolution))
+        elif name == "second":
+            sets += datasets.second(args.frames, args.resolution)
+        elif name == "mosd":
+            sets.append(datasets.mosd())
         else:
             print(f"run_eval: unknown set {name!r}", file=sys.stderr)
             return 2
-        ds.with_grid = not args.no_grid
-        sets.append(ds)
+    for ds in sets:
+        ds.with_grid = ds.with_grid and not args.no_grid
     pipe = Pipeline(args.cache)
     os.makedirs(args.results, exist_ok=True)
     bar, tick = progress(sum(ds.steps() for ds in sets))

@@ -40,6 +40,9 @@ class DataSet:
     with_grid: bool = True
     with_prototype: bool = True
     crop: tuple = None          # prototype: world box to keep of the merged clouds
+    noise_scale: float = 1.0    # > 1: noise and calibration error scaled up (noisy_sim)
+    mode: str = "octree"        # "regions": regions from the model's truth vs target octree
+    aisle: tuple = None         # regions mode: free aisle box (min, max) [m]
 
     def steps(self):
         """Number of tool runs, for the progress bar."""
@@ -65,7 +68,7 @@ def record(pipe, ds, tick):
     for i, (name, scene) in enumerate(sorted(ds.scenes.items())):
         rec = Recording(name, scene, ds.seed_base + i)
         rec.bag, rec.truth = pipe.simulate(scene, rec.seed, ds.trajectory, ds.frames,
-                                           ds.resolution, ds.sim_args)
+                                           ds.resolution, ds.sim_args, ds.noise_scale)
         tick(f"{ds.name}: simulated {name}")
         rec.octree = pipe.build_octree(rec.bag, ds.octree_resolution_m or None,
                                        ds.searchable or None)
@@ -83,8 +86,10 @@ def detect_pairs(pipe, ds, recs, tick):
     results = []
     for m, t in ds.pairs:
         pr = PairResult(m, t, pair_truth(recs[m].boxes, recs[t].boxes))
+        regions = pipe.regions(recs[m].truth, ds.aisle) if ds.mode == "regions" else None
+        model = None if regions else recs[m].octree
         for label, params in grid.parameter_sets(ds.with_grid):
-            path = pipe.detect(recs[m].octree, recs[t].octree, params, ds.searchable or None)
+            path = pipe.detect(model, recs[t].octree, params, ds.searchable or None, regions)
             pr.detections[label] = load_detections(path)
             tick(f"{ds.name}: detect {m}->{t} {label}")
         if ds.with_prototype:

@@ -26,3 +26,37 @@ def ci(frames=12):
     return DataSet("ci", scenes, [(1, 2), (2, 1)],
                    searchable=os.path.join(REPRO_DIR, "searchable.yaml"), frames=frames,
                    resolution="qvga", seed_base=100, with_grid=False, with_prototype=False)
+
+
+def _second(name, a, b, searchable, **kw):
+    scenes = {"a": os.path.join(SECOND_DIR, f"{a}.yaml"), "b": os.path.join(SECOND_DIR, f"{b}.yaml")}
+    return DataSet(name, scenes, [("a", "b"), ("b", "a")],
+                   searchable=os.path.join(SECOND_DIR, searchable), with_prototype=False, **kw)
+
+
+AISLE_FREE = ((-2.0, -1.45, 0.1), (2.0, -0.7, 1.8))
+
+
+def second(frames=60, resolution="vga"):
+    """The set nobody tunes on: other layouts and sizes, pallets, a person, the aisle pass
+    (octree and regions mode), stronger noise. Default parameters and the grid, no prototype."""
+    common = dict(frames=frames, resolution=resolution)
+    return [
+        _second("second/layout3", "layout3_a", "layout3_b", "searchable_layout3.yaml",
+                seed_base=200, **common),
+        _second("second/aisle", "aisle_a", "aisle_b", "searchable_aisle.yaml",
+                trajectory="aisle", seed_base=210, **common),
+        _second("second/aisle-regions", "aisle_a", "aisle_b", "searchable_aisle.yaml",
+                trajectory="aisle", seed_base=210, mode="regions", aisle=AISLE_FREE, **common),
+        DataSet("second/noise-x2", {n: os.path.join(REPRO_DIR, f"scenario_{n}.yaml")
+                                    for n in (1, 2, 3)},
+                table7.ordered_pairs((1, 2, 3)),
+                searchable=os.path.join(REPRO_DIR, "searchable.yaml"), seed_base=220,
+                noise_scale=2.0, with_prototype=False, **common),
+    ]
+
+
+def mosd():
+    """The real captures (mosd_bench)."""
+    from . import mosd_bench
+    return mosd_bench.dataset()

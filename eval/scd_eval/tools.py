@@ -9,6 +9,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 
 from .cache import Cache, file_hash, key_of, tree_hash
 
@@ -52,9 +53,9 @@ def binary_identity(binary):
     return tree_hash([binary] + _local_libraries(binary))
 
 
-def run(cmd, what, log_path=None):
+def run(cmd, what, log_path=None, env=None):
     """Run cmd; ToolError with the last lines of stderr if it fails."""
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env)
     if log_path:
         with open(log_path, "w") as f:
             f.write(" ".join(cmd) + "\n--- stdout\n" + proc.stdout + "\n--- stderr\n" + proc.stderr)
@@ -81,19 +82,28 @@ class Pipeline:
         """make_scenario is a Python script: its identity is the scenario_sim sources."""
         import scenario_sim
         src = os.path.dirname(scenario_sim.__file__)
-        return tree_hash(glob.glob(os.path.join(src, "*.py")))
+        here = os.path.dirname(os.path.abspath(__file__))
+        return tree_hash(glob.glob(os.path.join(src, "*.py")) + [os.path.join(here, "noisy_sim.py")])
 
     def simulate(self, scene, seed, trajectory="arm", frames=20, resolution="qvga",
-                 extra_args=()):
-        """(bag, truth) paths of a simulated recording of a scene YAML."""
-        exe = find_tool("scenario_sim", "make_scenario")
+                 extra_args=(), noise_scale=1.0):
+        """(bag, truth) paths of a simulated recording of a scene YAML.
+
+        noise_scale > 1 records through noisy_sim (noise and calibration error scaled up)."""
+        exe = [find_tool("scenario_sim", "make_scenario")]
+        if noise_scale != 1.0:
+            exe = [sys.executable, "-m", "scd_eval.noisy_sim", "--scale", repr(noise_scale)]
         args = ["--trajectory", trajectory, "--frames", str(frames), "--resolution", resolution,
                 "--seed", str(seed), "--quiet"] + list(extra_args)
-        key = key_of(step="sim", tool=self._sim_identity(), scene=file_hash(scene), args=args)
+        key = key_of(step="sim", tool=self._sim_identity(), scene=file_hash(scene), args=args,
+                     noise_scale=noise_scale)
 
         def make(d):
-            run([exe, scene, "--out", os.path.join(d, "rec.bag")] + args,
-                f"make_scenario {os.path.basename(scene)}", os.path.join(d, "log.txt"))
+            env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+                [os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                 os.environ.get("PYTHONPATH", "")]))
+            run(exe + [scene, "--out", os.path.join(d, "rec.bag")] + args,
+                f"make_scenario {os.path.basename(scene)}", os.path.join(d, "log.txt"), env)
 
         d = self.cache.produce("sim", key, make)
         return os.path.join(d, "rec.bag"), os.path.join(d, "rec_truth.yaml")
@@ -140,6 +150,35 @@ class Pipeline:
             run(cmd, "detect", os.path.join(d, "log.txt"))
 
         return os.path.join(self.cache.produce("detect", key, make), "result.json")
+
+    def capture_bag(self, pcd, capture):
+        """Path of a one-frame bag of an mOSD capture (mosd_bag.write_capture_bag)."""
+        from .mosd_bag import write_capture_bag
+        src = os.path.dirname(os.path.abspath(__file__))
+        key = key_of(step="capture", tool=tree_hash([os.path.join(src, "mosd_bag.py"),
+                                                     os.path.join(src, "mosd.py")]),
+                     pcd=file_hash(pcd))
+
+        def make(d):
+            write_capture_bag(os.path.join(d, "rec.bag"), capture)
+
+        return os.path.join(self.cache.produce("capture", key, make), "rec.bag")
+
+    def regions(self, truth_path, aisle=None):
+        """Path of a regions YAML made from a recording's truth (regions.regions_from_truth)."""
+        import yaml
+
+        from .regions import regions_from_truth, write_regions
+        src = os.path.dirname(os.path.abspath(__file__))
+        key = key_of(step="regions", tool=file_hash(os.path.join(src, "regions.py")),
+                     truth=file_hash(truth_path), aisle=aisle)
+
+        def make(d):
+            with open(truth_path) as f:
+                truth = yaml.safe_load(f)
+            write_regions(os.path.join(d, "regions.yaml"), regions_from_truth(truth, aisle))
+
+        return os.path.join(self.cache.produce("regions", key, make), "regions.yaml")
 
     def merged_pcd(self, bag, crop, leaf_m=0.01):
         """Path of a PCD of all depth frames of a bag merged in the world frame (cropped)."""
