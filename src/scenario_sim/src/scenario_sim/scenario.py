@@ -113,8 +113,8 @@ class Scenario:
         """Flat colour per object, Lambert-like shading by incidence, a little sensor noise."""
         base = self._colours[hits.index]
         shade = np.where(hits.index >= 0, 0.35 + 0.65 * hits.cos_incidence, 1.0)
-        rgb = base * shade[..., None] + 2.0 * self._rng.standard_normal(base.shape,
-                                                                         dtype=np.float32)
+        noise = self._rng.standard_normal(base.shape, dtype=np.float32)
+        rgb = base * shade[..., None] + 2.0 * noise
         return np.clip(rgb, 0, 255).astype(np.uint8)
 
     def frames(self):
