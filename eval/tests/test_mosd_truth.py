@@ -1,0 +1,60 @@
+"""Per-pixel ground truth of the real captures, on synthetic organised captures."""
+import numpy as np
+
+from scd_eval import mosd
+from scd_eval.geometry import Detection
+
+W, H = 40, 30
+
+
+def capture(name, objects):
+    """Table at z = 1.0 m; objects: {group: (rows, cols, z)} drawn in front of it."""
+    v, u = np.mgrid[0:H, 0:W]
+    z = np.full((H, W), 1.0)
+    group = np.zeros((H, W), dtype=np.int64)
+    for g, (rows, cols, depth) in objects.items():
+        z[rows, cols] = depth
+        group[rows, cols] = g
+    xyz = np.column_stack([((u - W / 2) * z / 50.0).ravel(), ((v - H / 2) * z / 50.0).ravel(),
+                           z.ravel()])
+    return mosd.Capture(name, xyz, group.ravel())
+
+
+def test_added_removed_unmoving_and_ambiguous_objects(monkeypatch):
+    monkeypatch.setattr(mosd, "MIN_OBJECT_PIXELS", 10)
+    stay = (slice(0, 10), slice(0, 10), 0.8)
+    gone = (slice(0, 10), slice(20, 30), 0.8)
+    new = (slice(15, 25), slice(0, 10), 0.7)
+    model = capture("A", {2: stay, 3: gone, 4: (slice(15, 25), slice(20, 24), 0.8)})
+    # Object 5: 3 of its 4 columns where model object 4 was (1 cm closer: unchanged), 1 new
+    # column (changed): 25 % changed, ambiguous.
+    target = capture("B", {2: stay, 6: new, 5: (slice(15, 25), slice(21, 25), 0.79)})
+    t = mosd.pair_truth(model, target)
+    assert [b.id for b in t.exceeding] == ["B:obj6"]
+    assert [b.id for b in t.unmoving] == ["B:obj2"]
+    assert "A:obj3" in [b.id for b in t.missing]
+    assert [b.id for b in t.ambiguous] == ["B:obj5"]
+    box = t.exceeding[0]
+    assert abs(box.min[2] - 0.7) < 1e-3 and abs(box.max[2] - 0.7) < 2e-3
+
+
+def test_a_detection_inside_an_ambiguous_object_is_dropped():
+    truth = mosd.MosdPairTruth()
+    truth.ambiguous.append(mosd.Box("x", (0, 0, 0), (1, 1, 1)))
+    inside = Detection("exceeding", (0.5, 0.5, 0.5), (0.4, 0.4, 0.4), (0.6, 0.6, 0.6))
+    outside = Detection("exceeding", (2.0, 0.5, 0.5), (1.9, 0.4, 0.4), (2.1, 0.6, 0.6))
+    assert mosd.without_ambiguous([inside, outside], truth, 0.01) == [outside]
+
+
+def test_pairs_are_consecutive_then_seeded_random():
+    names = [str(n) for n in range(5)]
+    p = mosd.pairs(names, n_random=3, seed=0)
+    assert p[:4] == [("0", "1"), ("1", "2"), ("2", "3"), ("3", "4")]
+    assert len(set(p)) == 7 and p == mosd.pairs(names, n_random=3, seed=0)
+
+
+def test_real_capture_loads_with_the_exact_pinhole():
+    from scd_eval.mosd_bag import fit_intrinsics
+    c = mosd.load_capture("/work/shared/data/mosd/learn33.pcd", "33")
+    fx, fy, cx, cy = fit_intrinsics(c, 640, 480)
+    assert abs(fx - 525.0) < 0.01 and abs(cx - 319.5) < 0.01 and abs(cy - 239.5) < 0.01
