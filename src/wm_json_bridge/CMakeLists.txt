@@ -10,6 +10,7 @@ catkin_install_python(PROGRAMS
   nodes/${PROJECT_NAME}_node
   scripts/wm_to_regions
   scripts/wm_journal
+  scripts/wm_report_updates
   scripts/wm_to_scene
   scripts/wm_validate
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -1,4 +1,5 @@
-"""Command-line entry points (ROS-free): wm_validate, wm_to_regions, wm_to_scene, wm_journal.
+"""Command-line entry points (ROS-free): wm_validate, wm_to_regions, wm_to_scene, wm_journal,
+wm_report_updates.
 
 Each ``*_main(argv)`` returns a process exit code: 0 success, 1 invalid input, 2 usage error.
 """
@@ -12,7 +13,10 @@ import yaml
 
 from . import regions as regions_mod
 from . import scene as scene_mod
+from .bridge import Bridge
+from .config import BridgeConfig
 from .journal import JournalError, read_journal
+from .report import load_report
 from .model import WorldModel, WorldModelError
 from .schema import WORLD_MODEL_SCHEMA
 from .jsonfmt import dumps
@@ -209,6 +213,36 @@ def journal_main(argv=None):
             )
     if result.torn_tail:
         print("warning: torn last line ignored (%d bytes)" % len(result.torn_tail), file=sys.stderr)
+    return 0
+
+
+def report_main(argv=None):
+    p = argparse.ArgumentParser(
+        prog="wm_report_updates",
+        description="Run the bridge offline on detector reports (`detect --json` files), one "
+        "report per detection cycle in the order given: attribute, deduplicate, append the "
+        "update documents to the journal and print them.",
+    )
+    p.add_argument("reports", nargs="+", help="detect --json report files")
+    p.add_argument("--model", default="", help="World Model JSON (default: none)")
+    p.add_argument("--journal", required=True, help="journal file (JSON Lines), appended to")
+    p.add_argument("--robot", default="robot_1", help="source robot id")
+    p.add_argument("--json", action="store_true", help="print documents as JSON lines")
+    args = p.parse_args(argv)
+    try:
+        cfg = BridgeConfig(model_path=args.model, journal_path=args.journal, robot_id=args.robot)
+        bridge = Bridge(cfg)
+        cycles = [load_report(path, stamp_s=i) for i, path in enumerate(args.reports)]
+    except (ValueError, OSError) as e:
+        print("error: %s" % e, file=sys.stderr)
+        return 1
+    for c in cycles:
+        docs, warnings = bridge.process(c)
+        for w in warnings:
+            print("warning: %s" % w, file=sys.stderr)
+        for doc in docs:
+            print(json.dumps(doc) if args.json else "#%d %s" % (doc["seq"], doc["text"]))
+    bridge.close()
     return 0
 
 
