@@ -8,7 +8,7 @@ add_library(scd_core
   src/cell.cpp
   src/clusters.cpp
   src/detection.cpp
-  src/detector_config.cpp
+  src/detection_config.cpp
   src/octree_io.cpp
   src/regions_io.cpp
 )
@@ -29,7 +29,17 @@ add_executable(scd_detect
 set_target_properties(scd_detect PROPERTIES OUTPUT_NAME detect)
 target_link_libraries(scd_detect scd_core)
 
-install(TARGETS scd_core scd_ros_conversions scd_detect
+# The node: mode:=octree|regions, see README.
+add_executable(detector_node
+  src/node/detector_main.cpp
+  src/node/detector_node.cpp
+  src/node/outputs.cpp
+  src/node/ros_params.cpp
+)
+add_dependencies(detector_node ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS} ${${PROJECT_NAME}_EXPORTED_TARGETS})
+target_link_libraries(detector_node scd_ros_conversions scd_core ${catkin_LIBRARIES})
+
+install(TARGETS scd_core scd_ros_conversions scd_detect detector_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -55,4 +65,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_fast_vs_thesis.cpp
   )
   target_link_libraries(scd_test_core scd_core)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/detector_octree.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_regions.test DEPENDENCIES detector_node)
 endif()

@@ -93,7 +93,7 @@ std::string validateRegion(const Region& region)
 }
 
 DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
-                                    const DetectorConfig& config)
+                                    const DetectionConfig& config)
 {
   const Clock::time_point start = Clock::now();
   DetectionResult result;
@@ -119,7 +119,7 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
 }
 
 DetectionResult detectRegionChanges(const std::vector<Region>& regions, const octomap::OcTree& target,
-                                    const DetectorConfig& config)
+                                    const DetectionConfig& config)
 {
   const Clock::time_point start = Clock::now();
   DetectionResult result;

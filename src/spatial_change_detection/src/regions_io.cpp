@@ -136,7 +136,7 @@ bool parseSearchableYaml(const std::string& text, SearchableBox* out, std::strin
     }
     out->frame_id = root["frame_id"] ? root["frame_id"].as<std::string>() : "world";
     out->box = BoundingBox::fromMinMax({ lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] });
-    DetectorConfig check;
+    DetectionConfig check;
     check.searchable = *out;
     *error = check.validate();
     return error->empty();

@@ -76,12 +76,17 @@ def _full_value(node):
     return max(_full_value(child) for child in node.values())
 
 
+def tree_body(voxels, binary):
+    """The serialised tree without file header (an Octomap message's data): binary or full."""
+    body = bytearray()
+    (_binary_node if binary else _full_node)(_build(voxels), body)
+    return bytes(body)
+
+
 def write_tree(path, res, voxels):
     """Writes voxels ({(kx, ky, kz): occupied}) as .bt (binary) or .ot (full) by extension."""
-    body = bytearray()
     binary = str(path).endswith(".bt")
-    (_binary_node if binary else _full_node)(_build(voxels), body)
     title = "# Octomap OcTree binary file" if binary else "# Octomap OcTree file"
     header = "%s\nid OcTree\nsize %d\nres %r\ndata\n" % (title, len(voxels), res)
     with open(path, "wb") as f:
-        f.write(header.encode() + bytes(body))
+        f.write(header.encode() + tree_body(voxels, binary))

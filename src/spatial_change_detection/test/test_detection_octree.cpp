@@ -16,16 +16,16 @@ constexpr double kRes = 0.1;
 class OctreeMode : public ::testing::TestWithParam<scd::Algorithm>
 {
 protected:
-  scd::DetectorConfig config() const
+  scd::DetectionConfig config() const
   {
-    scd::DetectorConfig c;
+    scd::DetectionConfig c;
     c.algorithm = GetParam();
     c.volume_threshold_m3 = 0.0;
     return c;
   }
   /// A 2 m cube of observed free space.
   static std::unique_ptr<octomap::OcTree> room() { return freeSpace(kRes, { 0, 0, 0 }, { 2, 2, 2 }); }
-  scd::DetectionResult run(octomap::OcTree* model, octomap::OcTree* target, const scd::DetectorConfig& c) const
+  scd::DetectionResult run(octomap::OcTree* model, octomap::OcTree* target, const scd::DetectionConfig& c) const
   {
     finish(model);
     finish(target);

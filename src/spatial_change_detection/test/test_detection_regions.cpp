@@ -34,7 +34,7 @@ protected:
     return scd::detectRegionChanges(regions, *target_, config_);
   }
   std::unique_ptr<octomap::OcTree> target_;
-  scd::DetectorConfig config_;
+  scd::DetectionConfig config_;
 };
 }  // namespace
 

@@ -43,11 +43,11 @@ std::unique_ptr<octomap::OcTree> randomTree(unsigned seed, unsigned variant)
   return tree;
 }
 
-scd::DetectorConfig randomConfig(std::mt19937* rng)
+scd::DetectionConfig randomConfig(std::mt19937* rng)
 {
   const double ratios[] = { 0.0, 0.1, 0.25, 0.5, 1.0 };
   std::uniform_int_distribution<int> pick(0, 4);
-  scd::DetectorConfig config;
+  scd::DetectionConfig config;
   config.exceeding_ratio = ratios[pick(*rng)];
   config.missing_ratio = ratios[pick(*rng)];
   config.volume_threshold_m3 = std::bernoulli_distribution(0.5)(*rng) ? 0.0 : 0.003;
@@ -102,7 +102,7 @@ TEST(FastVsThesis, OctreeModeGivesIdenticalClustersOnRandomTrees)
   {
     const auto model = randomTree(seed, 1), target = randomTree(seed, 2);
     std::mt19937 rng(seed);
-    scd::DetectorConfig config = randomConfig(&rng);
+    scd::DetectionConfig config = randomConfig(&rng);
     config.algorithm = scd::Algorithm::Fast;
     const auto fast = scd::detectOctreeChanges(*model, *target, config);
     config.algorithm = scd::Algorithm::Thesis;
@@ -120,7 +120,7 @@ TEST(FastVsThesis, RegionsModeGivesIdenticalClustersOnRandomTrees)
   {
     const auto target = randomTree(seed, 3);
     std::mt19937 rng(seed);
-    scd::DetectorConfig config = randomConfig(&rng);
+    scd::DetectionConfig config = randomConfig(&rng);
     const auto regions = randomRegions(&rng);
     config.algorithm = scd::Algorithm::Fast;
     const auto fast = scd::detectRegionChanges(regions, *target, config);

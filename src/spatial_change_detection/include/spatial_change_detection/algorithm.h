@@ -13,7 +13,7 @@
 #include <octomap/OcTree.h>
 
 #include "spatial_change_detection/cell.h"
-#include "spatial_change_detection/detector_config.h"
+#include "spatial_change_detection/detection_config.h"
 
 namespace spatial_change_detection
 {

@@ -13,7 +13,7 @@
 
 #include "spatial_change_detection/bounding_box.h"
 #include "spatial_change_detection/cell.h"
-#include "spatial_change_detection/detector_config.h"
+#include "spatial_change_detection/detection_config.h"
 
 namespace spatial_change_detection
 {
@@ -75,7 +75,7 @@ struct DetectionResult
  * to it. Both trees must have the same resolution (error otherwise); empty trees give nothing.
  */
 DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
-                                    const DetectorConfig& config);
+                                    const DetectionConfig& config);
 
 /**
  * Mode 2. For each region (cut to the searchable box if any), known = target leaves overlapping
@@ -84,7 +84,7 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
  * the region is reported missing. known == 0: no report. Error on an invalid region.
  */
 DetectionResult detectRegionChanges(const std::vector<Region>& regions, const octomap::OcTree& target,
-                                    const DetectorConfig& config);
+                                    const DetectionConfig& config);
 
 /// @return empty if the region is usable, else why not (bad id, size <= 0 or non-finite, ...).
 std::string validateRegion(const Region& region);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "spatial_change_detection/detection.h"
-#include "spatial_change_detection/detector_config.h"
+#include "spatial_change_detection/detection_config.h"
 
 namespace spatial_change_detection
 {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "spatial_change_detection/detector_config.h"
+#include "spatial_change_detection/detection_config.h"
 
 namespace spatial_change_detection
 {
@@ -16,7 +16,7 @@ struct CliOptions
   std::string searchable_path;  ///< --searchable
   std::string json_path;        ///< --json (required)
   int repeat = 1;               ///< --repeat: run N times, report the median time
-  DetectorConfig config;
+  DetectionConfig config;
   bool help = false;
 };
 

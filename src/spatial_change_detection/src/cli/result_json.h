@@ -15,7 +15,7 @@ struct RunReport
   std::string mode;  ///< "octree" or "regions"
   std::string model_path, target_path, regions_path, searchable_path, frame_id;
   double resolution_m = 0.0;
-  DetectorConfig config;
+  DetectionConfig config;
   double load_s = 0.0;            ///< reading the files [s]
   std::vector<double> cycles_s;   ///< total time of every repetition [s]
   DetectionResult result;         ///< of the last repetition

@@ -1,4 +1,4 @@
-#include "spatial_change_detection/detector_config.h"
+#include "spatial_change_detection/detection_config.h"
 
 #include <cmath>
 #include <sstream>
@@ -45,7 +45,7 @@ bool parseAlgorithm(const std::string& text, Algorithm* algorithm)
   return true;
 }
 
-std::string DetectorConfig::validate() const
+std::string DetectionConfig::validate() const
 {
   if (!isRatio(exceeding_ratio))
     return "exceeding_ratio must be in [0, 1], got " + std::to_string(exceeding_ratio);

@@ -1,10 +1,10 @@
 /**
- * @file detector_config.h
+ * @file detection_config.h
  * @brief Parameters of one detection cycle (same names as detector_node's rosparams and
  *        cfg/Detector.cfg). ROS-free.
  */
-#ifndef SPATIAL_CHANGE_DETECTION_DETECTOR_CONFIG_H
-#define SPATIAL_CHANGE_DETECTION_DETECTOR_CONFIG_H
+#ifndef SPATIAL_CHANGE_DETECTION_DETECTION_CONFIG_H
+#define SPATIAL_CHANGE_DETECTION_DETECTION_CONFIG_H
 
 #include <optional>
 #include <string>
@@ -31,7 +31,7 @@ struct SearchableBox
   BoundingBox box;
 };
 
-struct DetectorConfig
+struct DetectionConfig
 {
   /// Octree mode: an occupied target cell is exceeding if occupied/known model leaves under it
   /// is <= this. Regions mode: a free region is exceeding if its occupied fraction is > this. [0..1]
@@ -53,4 +53,4 @@ struct DetectorConfig
 
 }  // namespace spatial_change_detection
 
-#endif  // SPATIAL_CHANGE_DETECTION_DETECTOR_CONFIG_H
+#endif  // SPATIAL_CHANGE_DETECTION_DETECTION_CONFIG_H

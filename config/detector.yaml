@@ -1,0 +1,32 @@
+# detector_node parameters (private namespace), grouped by stage. Load with
+#   <rosparam command="load" file="$(dirname)/../config/detector.yaml"/>  (launch/detect.launch does).
+# Names match cfg/Detector.cfg; the entries marked [dyn] can also be changed at runtime with
+# rqt_reconfigure. Lengths in metres, volumes in m^3, ratios as fractions 0..1.
+
+# --- Input --------------------------------------------------------------------------------------
+mode: octree                 # "octree": model_octomap vs target_octomap; "regions": regions vs target_octomap
+max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
+
+# --- Regions mode ---------------------------------------------------------------------------------
+regions_namespace: /regions  # parameter namespace holding {frame_id, regions: {id: {name, center, size, state}}}
+regions_check_period_s: 1.0  # how often the regions params are re-read [s] (also: service ~reload_regions)
+
+# --- Comparison ---------------------------------------------------------------------------------
+exceeding_ratio: 0.0         # [dyn] octree: occupied target cell is exceeding if occupied/known model leaves under it <= this;
+                             #       regions: free region is exceeding if its occupied fraction > this
+missing_ratio: 0.0           # [dyn] octree: occupied model cell is missing if occupied/known target leaves under it <= this;
+                             #       regions: occupied region is missing if its occupied fraction < this (0 = never; use ~0.2)
+algorithm: fast              # [dyn] "fast" (near-linear) or "thesis" (the dissertation's nested loops; same results, slow)
+
+# --- Searchable space ---------------------------------------------------------------------------
+searchable_file: ""          # searchable YAML {frame_id, min, max} loaded at start (sets the box below); "" = none
+use_searchable_box: false    # [dyn] compare only inside the box below (target frame)
+searchable_min_x_m: -1.0     # [dyn] box lower corner [m]
+searchable_min_y_m: -1.0     # [dyn]
+searchable_min_z_m: -1.0     # [dyn]
+searchable_max_x_m: 1.0      # [dyn] box upper corner [m]
+searchable_max_y_m: 1.0      # [dyn]
+searchable_max_z_m: 1.0      # [dyn]
+
+# --- Clustering ---------------------------------------------------------------------------------
+volume_threshold_m3: 0.001   # [dyn] clusters with less summed cell volume are dropped [m^3]

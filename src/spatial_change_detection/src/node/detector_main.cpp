@@ -1,0 +1,22 @@
+// detector_node: see DetectorNode and the package README for topics and parameters.
+#include <stdexcept>
+
+#include <ros/ros.h>
+
+#include "detector_node.h"
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "detector_node");
+  try
+  {
+    spatial_change_detection::DetectorNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_FATAL("detector_node: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,209 @@
+#include "detector_node.h"
+
+#include <stdexcept>
+
+#include <std_msgs/Float64.h>
+
+#include "outputs.h"
+#include "spatial_change_detection/octomap_conversions.h"
+
+namespace spatial_change_detection
+{
+namespace
+{
+constexpr double kThrottleS = 5.0;  // bad input repeats at sensor rate: log it every few seconds
+const char* const kNeverRead = "<regions not read yet>";
+}
+
+DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
+{
+  node_config_ = readNodeConfig(pnh_);
+  const std::string error = node_config_.validate();
+  if (!error.empty())
+    throw std::invalid_argument(error);
+  inconsistencies_pub_ = pnh_.advertise<InconsistencyArray>("inconsistencies", 1, true);
+  markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time_s", 1);
+  reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<DetectorConfig>>(pnh_);
+  applySearchableFile();
+  reconfigure_server_->setCallback([this](DetectorConfig& c, uint32_t level) { reconfigure(c, level); });
+  target_sub_ = nh_.subscribe("target_octomap", 1, &DetectorNode::targetCallback, this);
+  if (node_config_.mode == "octree")
+  {
+    model_sub_ = nh_.subscribe("model_octomap", 1, &DetectorNode::modelCallback, this);
+  }
+  else
+  {
+    reload_srv_ = pnh_.advertiseService("reload_regions", &DetectorNode::reloadService, this);
+    regions_timer_ = nh_.createWallTimer(ros::WallDuration(node_config_.regions_check_period_s),
+                                         &DetectorNode::checkRegions, this);
+    std::string message;
+    regions_xml_ = kNeverRead;
+    reloadRegions(&message);
+    if (config_.missing_ratio <= 0.0)
+      ROS_WARN("regions mode with missing_ratio 0: occupied regions are reported missing only when "
+               "occupied/known < missing_ratio, so never; set e.g. 0.2");
+  }
+  tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / node_config_.max_rate_hz), &DetectorNode::tick, this);
+  ROS_INFO("detector_node: mode %s, max_rate_hz %.2f, regions_namespace %s, algorithm %s, exceeding_ratio %.3f, "
+           "missing_ratio %.3f, volume_threshold_m3 %.6f, searchable %s",
+           node_config_.mode.c_str(), node_config_.max_rate_hz, node_config_.regions_namespace.c_str(),
+           toString(config_.algorithm).c_str(), config_.exceeding_ratio, config_.missing_ratio,
+           config_.volume_threshold_m3, config_.searchable ? "on" : "off");
+}
+
+void DetectorNode::applySearchableFile()
+{
+  if (node_config_.searchable_file.empty())
+    return;
+  SearchableBox box;
+  std::string error;
+  if (!loadSearchableFile(node_config_.searchable_file, &box, &error))
+  {
+    ROS_ERROR("~searchable_file: %s (comparing without it)", error.c_str());
+    return;
+  }
+  DetectorConfig dynamic;
+  reconfigure_server_->getConfigDefault(dynamic);
+  pnh_.getParam("exceeding_ratio", dynamic.exceeding_ratio);  // keep what the params say
+  pnh_.getParam("missing_ratio", dynamic.missing_ratio);
+  pnh_.getParam("volume_threshold_m3", dynamic.volume_threshold_m3);
+  pnh_.getParam("algorithm", dynamic.algorithm);
+  setSearchable(box, &dynamic);
+  searchable_frame_ = box.frame_id;
+  reconfigure_server_->updateConfig(dynamic);
+}
+
+void DetectorNode::reconfigure(DetectorConfig& dynamic, uint32_t /*level*/)
+{
+  const DetectionConfig candidate = toDetectionConfig(dynamic);
+  const std::string error = candidate.validate();
+  if (!error.empty())
+  {
+    ROS_ERROR("dynamic_reconfigure: %s; keeping the previous settings", error.c_str());
+    return;
+  }
+  config_ = candidate;
+  dirty_ = true;
+}
+
+bool DetectorNode::decode(const octomap_compat_msgs::Octomap& msg, const std::string& what, TreeInput* input)
+{
+  std::string error;
+  std::unique_ptr<octomap::OcTree> tree = msgToOcTree(msg, &error);
+  if (!tree)
+  {
+    ROS_ERROR_THROTTLE(kThrottleS, "%s octree refused: %s", what.c_str(), error.c_str());
+    return false;
+  }
+  input->tree = std::move(tree);
+  input->header = msg.header;
+  dirty_ = true;
+  return true;
+}
+
+void DetectorNode::modelCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
+{
+  decode(*msg, "model", &model_);
+}
+
+void DetectorNode::targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
+{
+  decode(*msg, "target", &target_);
+}
+
+bool DetectorNode::reloadService(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
+{
+  regions_xml_ = kNeverRead;  // force a re-read even if the params look unchanged
+  response.success = reloadRegions(&response.message);
+  return true;
+}
+
+void DetectorNode::checkRegions(const ros::WallTimerEvent& /*event*/)
+{
+  std::string message;
+  reloadRegions(&message);
+}
+
+bool DetectorNode::reloadRegions(std::string* message)
+{
+  XmlRpc::XmlRpcValue value;
+  if (!nh_.getParam(node_config_.regions_namespace, value))
+    value = XmlRpc::XmlRpcValue();
+  const std::string xml = value.valid() ? value.toXml() : "";
+  if (xml == regions_xml_)
+    return !regions_.regions.empty();  // unchanged
+  regions_xml_ = xml;
+  std::vector<std::string> errors;
+  const bool ok = value.valid() && regionsFromParams(value, &regions_, &errors);
+  if (!ok)
+    regions_.regions.clear();
+  for (const std::string& error : errors)
+    ROS_WARN("regions at %s: %s", node_config_.regions_namespace.c_str(), error.c_str());
+  if (!value.valid())
+    ROS_WARN("no regions at %s (rosparam load regions.yaml %s)",
+                      node_config_.regions_namespace.c_str(), node_config_.regions_namespace.c_str());
+  *message = std::to_string(regions_.regions.size()) + " regions loaded, " + std::to_string(errors.size()) + " refused";
+  ROS_INFO("regions at %s: %s", node_config_.regions_namespace.c_str(), message->c_str());
+  dirty_ = true;
+  return ok && errors.empty();
+}
+
+void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
+{
+  if (!dirty_ || !inputsUsable())
+    return;
+  dirty_ = false;
+  runCycle();
+}
+
+bool DetectorNode::inputsUsable()
+{
+  const bool regions_mode = node_config_.mode == "regions";
+  if (!target_.tree || (!regions_mode && !model_.tree))
+    return false;  // waiting for data
+  const std::string& frame = target_.header.frame_id;
+  std::string problem;
+  if (target_.tree->size() == 0)
+    problem = "target octree is empty";
+  else if (!regions_mode && model_.tree->size() == 0)
+    problem = "model octree is empty";
+  else if (!regions_mode && model_.header.frame_id != frame)
+    problem = "frame mismatch: model in '" + model_.header.frame_id + "', target in '" + frame + "'";
+  else if (regions_mode && regions_.frame_id != frame)
+    problem = "frame mismatch: regions in '" + regions_.frame_id + "', target in '" + frame + "'";
+  else if (config_.searchable && !searchable_frame_.empty() && searchable_frame_ != frame)
+    problem = "frame mismatch: searchable box in '" + searchable_frame_ + "', target in '" + frame + "'";
+  if (problem.empty())
+    return true;
+  ROS_WARN_THROTTLE(kThrottleS, "detection skipped: %s", problem.c_str());
+  dirty_ = false;  // the same inputs would fail again; wait for new ones
+  return false;
+}
+
+void DetectorNode::runCycle()
+{
+  const bool regions_mode = node_config_.mode == "regions";
+  const DetectionResult result = regions_mode ? detectRegionChanges(regions_.regions, *target_.tree, config_) :
+                                                detectOctreeChanges(*model_.tree, *target_.tree, config_);
+  if (!result.ok())
+  {
+    ROS_ERROR_THROTTLE(kThrottleS, "detection failed: %s", result.error.c_str());
+    return;
+  }
+  CycleInfo info;
+  info.header = target_.header;
+  info.regions_mode = regions_mode;
+  info.model_id = regions_mode ? node_config_.regions_namespace : model_sub_.getTopic();
+  info.target_id = target_sub_.getTopic();
+  info.resolution_m = target_.tree->getResolution();
+  info.config = config_;
+  inconsistencies_pub_.publish(toMsg(result, info));
+  markers_pub_.publish(makeMarkers(result, info, regions_mode ? regions_.regions : std::vector<Region>{}));
+  std_msgs::Float64 cycle;
+  cycle.data = result.timing.total_s;
+  cycle_time_pub_.publish(cycle);
+  ROS_DEBUG("detection: %zu clusters in %.4f s", result.clusters.size(), result.timing.total_s);
+}
+
+}  // namespace spatial_change_detection

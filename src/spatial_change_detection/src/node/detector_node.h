@@ -1,0 +1,63 @@
+// detector_node: the core detector on live Octomap topics (thin ROS adapter, see README).
+#ifndef SPATIAL_CHANGE_DETECTION_NODE_DETECTOR_NODE_H
+#define SPATIAL_CHANGE_DETECTION_NODE_DETECTOR_NODE_H
+
+#include <memory>
+#include <string>
+
+#include <dynamic_reconfigure/server.h>
+#include <octomap/OcTree.h>
+#include <octomap_compat_msgs/Octomap.h>
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+
+#include "spatial_change_detection/DetectorConfig.h"
+#include "spatial_change_detection/detection.h"
+#include "spatial_change_detection/regions_io.h"
+#include "spatial_change_detection/ros_params.h"
+
+namespace spatial_change_detection
+{
+class DetectorNode
+{
+public:
+  /// Reads params, advertises outputs, subscribes; throws std::invalid_argument on a bad NodeConfig.
+  DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  struct TreeInput
+  {
+    std::unique_ptr<octomap::OcTree> tree;
+    std_msgs::Header header;
+  };
+
+  void modelCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg);
+  void targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg);
+  bool decode(const octomap_compat_msgs::Octomap& msg, const std::string& what, TreeInput* input);
+  void reconfigure(DetectorConfig& dynamic, uint32_t level);
+  bool reloadService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
+  void checkRegions(const ros::WallTimerEvent& event);
+  bool reloadRegions(std::string* message);
+  void tick(const ros::WallTimerEvent& event);
+  bool inputsUsable();
+  void runCycle();
+  void applySearchableFile();
+
+  ros::NodeHandle nh_, pnh_;
+  NodeConfig node_config_;
+  DetectionConfig config_;
+  std::unique_ptr<dynamic_reconfigure::Server<DetectorConfig>> reconfigure_server_;
+  ros::Subscriber model_sub_, target_sub_;
+  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_;
+  ros::ServiceServer reload_srv_;
+  ros::WallTimer tick_timer_, regions_timer_;
+  TreeInput model_, target_;
+  RegionSet regions_;
+  std::string regions_xml_;        ///< last seen regions params, to notice changes
+  std::string searchable_frame_;   ///< frame of a searchable box loaded from file ("" = target frame)
+  bool dirty_ = false;             ///< inputs or settings changed since the last cycle
+};
+
+}  // namespace spatial_change_detection
+
+#endif

@@ -1,0 +1,128 @@
+#include "spatial_change_detection/ros_params.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spatial_change_detection
+{
+namespace
+{
+bool toDouble(XmlRpc::XmlRpcValue& value, double* out)
+{
+  if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    *out = static_cast<double>(value);
+  else if (value.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    *out = static_cast<int>(value);
+  else
+    return false;
+  return true;
+}
+
+bool toVector(XmlRpc::XmlRpcValue& value, std::vector<double>* out)
+{
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    return false;
+  out->assign(value.size(), 0.0);
+  for (int i = 0; i < value.size(); ++i)
+    if (!toDouble(value[i], &(*out)[i]))
+      return false;
+  return true;
+}
+
+std::string stringMember(XmlRpc::XmlRpcValue& value, const std::string& key, const std::string& fallback)
+{
+  if (!value.hasMember(key) || value[key].getType() != XmlRpc::XmlRpcValue::TypeString)
+    return fallback;
+  return static_cast<std::string>(value[key]);
+}
+
+bool regionFromParams(const std::string& id, XmlRpc::XmlRpcValue& value, Region* region, std::string* error)
+{
+  std::vector<double> center, size;
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct || !value.hasMember("center") || !value.hasMember("size") ||
+      !toVector(value["center"], &center) || !toVector(value["size"], &size))
+  {
+    *error = "region '" + id + "': needs center and size as lists of 3 numbers [m]";
+    return false;
+  }
+  return makeRegion(id, stringMember(value, "name", id), center, size, stringMember(value, "state", ""), region, error);
+}
+}  // namespace
+
+std::string NodeConfig::validate() const
+{
+  if (mode != "octree" && mode != "regions")
+    return "~mode must be 'octree' or 'regions', got '" + mode + "'";
+  if (!(std::isfinite(max_rate_hz) && max_rate_hz > 0.0))
+    return "~max_rate_hz must be > 0";
+  if (!(std::isfinite(regions_check_period_s) && regions_check_period_s > 0.0))
+    return "~regions_check_period_s must be > 0";
+  return "";
+}
+
+NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
+{
+  NodeConfig config;
+  pnh.param("mode", config.mode, config.mode);
+  pnh.param("max_rate_hz", config.max_rate_hz, config.max_rate_hz);
+  pnh.param("regions_namespace", config.regions_namespace, config.regions_namespace);
+  pnh.param("regions_check_period_s", config.regions_check_period_s, config.regions_check_period_s);
+  pnh.param("searchable_file", config.searchable_file, config.searchable_file);
+  return config;
+}
+
+DetectionConfig toDetectionConfig(const DetectorConfig& dynamic)
+{
+  DetectionConfig config;
+  config.exceeding_ratio = dynamic.exceeding_ratio;
+  config.missing_ratio = dynamic.missing_ratio;
+  config.volume_threshold_m3 = dynamic.volume_threshold_m3;
+  if (!parseAlgorithm(dynamic.algorithm, &config.algorithm))
+    config.algorithm = Algorithm::Fast;  // the cfg enum only offers valid names
+  if (dynamic.use_searchable_box)
+  {
+    config.searchable = SearchableBox{ "", BoundingBox::fromMinMax(
+                                               { dynamic.searchable_min_x_m, dynamic.searchable_min_y_m,
+                                                 dynamic.searchable_min_z_m },
+                                               { dynamic.searchable_max_x_m, dynamic.searchable_max_y_m,
+                                                 dynamic.searchable_max_z_m }) };
+  }
+  return config;
+}
+
+void setSearchable(const SearchableBox& box, DetectorConfig* dynamic)
+{
+  const Vec3 lo = box.box.min(), hi = box.box.max();
+  dynamic->use_searchable_box = true;
+  dynamic->searchable_min_x_m = lo[0];
+  dynamic->searchable_min_y_m = lo[1];
+  dynamic->searchable_min_z_m = lo[2];
+  dynamic->searchable_max_x_m = hi[0];
+  dynamic->searchable_max_y_m = hi[1];
+  dynamic->searchable_max_z_m = hi[2];
+}
+
+bool regionsFromParams(XmlRpc::XmlRpcValue& value, RegionSet* out, std::vector<std::string>* errors)
+{
+  out->regions.clear();
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct || !value.hasMember("regions") ||
+      value["regions"].getType() != XmlRpc::XmlRpcValue::TypeStruct)
+  {
+    errors->push_back("needs a 'regions' map of {id: {name, center, size, state}}");
+    return false;
+  }
+  out->frame_id = stringMember(value, "frame_id", "world");
+  for (auto& entry : value["regions"])
+  {
+    Region region;
+    std::string error;
+    if (regionFromParams(entry.first, entry.second, &region, &error))
+      out->regions.push_back(region);
+    else
+      errors->push_back(error);
+  }
+  std::sort(out->regions.begin(), out->regions.end(), [](const Region& a, const Region& b) { return a.id < b.id; });
+  return true;
+}
+
+}  // namespace spatial_change_detection

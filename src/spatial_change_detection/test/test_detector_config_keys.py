@@ -1,0 +1,32 @@
+"""config/detector.yaml lists exactly the parameters detector_node reads, under the same names."""
+import os
+import re
+
+import yaml
+from spatial_change_detection.cfg import DetectorConfig
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
+
+
+def node_param_names():
+    """Rosparams read in ros_params.cpp (pnh.param) plus the dynamic_reconfigure entries."""
+    with open(os.path.join(HERE, "..", "src", "node", "ros_params.cpp")) as f:
+        static = set(re.findall(r'pnh\.param\("(\w+)"', f.read()))
+    dynamic = {p["name"] for p in DetectorConfig.config_description["parameters"]}
+    return static, dynamic
+
+
+def test_detector_yaml_keys_match_the_node_params():
+    with open(os.path.join(ROOT, "config", "detector.yaml")) as f:
+        keys = set(yaml.safe_load(f))
+    static, dynamic = node_param_names()
+    assert static, "no rosparams found in ros_params.cpp"
+    assert keys == static | dynamic
+
+
+def test_detector_yaml_defaults_match_the_cfg_defaults():
+    with open(os.path.join(ROOT, "config", "detector.yaml")) as f:
+        values = yaml.safe_load(f)
+    for param in DetectorConfig.config_description["parameters"]:
+        assert values[param["name"]] == param["default"], param["name"]
