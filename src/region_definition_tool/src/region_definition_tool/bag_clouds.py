@@ -90,7 +90,7 @@ def iter_world_points(bag: rosbag.Bag, buffer, target_frame: str, clouds: List[s
                       stats: Stats, pixel_stride: int = 4, max_range_m: float = np.inf,
                       progress: Optional[Callable[[], None]] = None) -> Iterator[np.ndarray]:
     """Yield one (N, 3) array [m, target_frame] per usable cloud / depth image of the bag."""
-    infos = {camera_info_topic(t): None for t in depths}
+    infos = _first_camera_infos(bag, depths)
     wanted = list(clouds) + list(depths) + list(infos)
     for topic, msg, _ in bag.read_messages(topics=wanted):
         if topic in infos and topic not in depths:
@@ -108,6 +108,18 @@ def iter_world_points(bag: rosbag.Bag, buffer, target_frame: str, clouds: List[s
             continue
         stats.used += 1
         yield transform_points(points, translation, rotation)
+
+
+def _first_camera_infos(bag, depths):
+    """The first camera_info of each depth camera: intrinsics do not change during a recording,
+    and an image recorded just before its first camera_info would otherwise be lost."""
+    infos = {camera_info_topic(t): None for t in depths}
+    for topic, msg, _ in bag.read_messages(topics=list(infos)):
+        if infos[topic] is None:
+            infos[topic] = msg
+        if all(v is not None for v in infos.values()):
+            break
+    return infos
 
 
 def _points_in_sensor_frame(topic, msg, clouds, infos, stats, stride, max_range_m):
