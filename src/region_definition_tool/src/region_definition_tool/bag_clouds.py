@@ -114,6 +114,8 @@ def _first_camera_infos(bag, depths):
     """The first camera_info of each depth camera: intrinsics do not change during a recording,
     and an image recorded just before its first camera_info would otherwise be lost."""
     infos = {camera_info_topic(t): None for t in depths}
+    if not infos:
+        return infos  # read_messages(topics=[]) would read every topic
     for topic, msg, _ in bag.read_messages(topics=list(infos)):
         if infos[topic] is None:
             infos[topic] = msg
