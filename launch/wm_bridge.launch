@@ -6,8 +6,8 @@
   <arg name="model" default="$(dirname)/../config/world_model_example.json"/>
   <!-- journal of update documents (JSON Lines); survives restarts, the sequence continues -->
   <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/updates.jsonl"/>
-  <!-- InconsistencyArray topic of the detector -->
-  <arg name="inconsistencies" default="inconsistencies"/>
+  <!-- InconsistencyArray topic of the detector (detect.launch: /detector/inconsistencies, latched) -->
+  <arg name="inconsistencies" default="/detector/inconsistencies"/>
   <!-- topic the JSON documents are published on (for the Logistic Planner) -->
   <arg name="updates" default="world_model_updates"/>
   <!-- source robot named in every document -->
