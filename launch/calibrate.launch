@@ -27,6 +27,7 @@
 
   <node if="$(eval str(phase) == '1')" pkg="camera_calibration_3pt" type="phase1_record_tool_points"
         name="phase1" output="screen" launch-prefix="$(arg launch_prefix)">
+    <rosparam command="load" file="$(find camera_calibration_3pt)/config/phase1.yaml"/>
     <param name="world_frame" value="$(arg world_frame)"/>
     <param name="tip_frame" value="$(arg tip_frame)"/>
     <rosparam param="tip_offset_m" subst_value="true">$(arg tip_offset_m)</rosparam>
@@ -36,6 +37,7 @@
 
   <group if="$(eval str(phase) == '2')">
     <node pkg="camera_calibration_3pt" type="phase2_click_camera_points" name="phase2" output="screen">
+      <rosparam command="load" file="$(find camera_calibration_3pt)/config/phase2.yaml"/>
       <param name="world_frame" value="$(arg world_frame)"/>
       <param name="ee_frame" value="$(arg ee_frame)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>

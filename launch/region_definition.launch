@@ -24,6 +24,7 @@
 
   <node if="$(eval tool in ('regions', 'both'))" pkg="region_definition_tool" type="region_tool"
         name="region_tool" output="screen">
+    <rosparam command="load" file="$(find region_definition_tool)/config/region_tool.yaml"/>
     <param name="frame_id" value="$(arg frame_id)"/>
     <param name="file" value="$(arg regions_file)"/>
     <param name="regions_namespace" value="$(arg regions_namespace)"/>
@@ -31,6 +32,7 @@
 
   <node if="$(eval tool in ('searchable', 'both'))" pkg="region_definition_tool"
         type="searchable_space_tool" name="searchable_space_tool" output="screen">
+    <rosparam command="load" file="$(find region_definition_tool)/config/searchable_space_tool.yaml"/>
     <param name="frame_id" value="$(arg frame_id)"/>
     <param name="file" value="$(arg searchable_file)"/>
   </node>

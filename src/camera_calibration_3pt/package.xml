@@ -28,5 +28,6 @@
   <exec_depend>rviz</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 </package>

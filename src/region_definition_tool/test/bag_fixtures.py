@@ -70,5 +70,3 @@ def write_floor_bag(path, with_cloud=False):
 def expected_floor_extent():
     """x/y half-extent [m] of one frame's footprint on the floor."""
     return (WIDTH / 2.0) * FLOOR_DISTANCE_M / FX, (HEIGHT / 2.0) * FLOOR_DISTANCE_M / FX
-
-

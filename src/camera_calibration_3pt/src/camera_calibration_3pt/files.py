@@ -76,7 +76,8 @@ def _write(path, data, header):
 
 
 def _pose_dict(pose: Pose):
-    return {"translation": [round(float(v), 6) for v in pose.translation], "rotation": [round(float(v), 8) for v in pose.rotation]}
+    return {"translation": [round(float(v), 6) for v in pose.translation],
+            "rotation": [round(float(v), 8) for v in pose.rotation]}
 
 
 def _pose(data, what):
@@ -162,7 +163,8 @@ class Calibration:
         rms = math.sqrt(sum(r * r for r in self.residuals_mm) / len(self.residuals_mm)) if self.residuals_mm else 0.0
         data = {"parent_frame": self.parent_frame, "child_frame": self.child_frame,
                 **_pose_dict(self.pose), "rpy": [round(float(v), 6) for v in rpy],
-                "residuals_mm": [round(float(r), 3) for r in self.residuals_mm], "rms_residual_mm": round(float(rms), 3)}
+                "residuals_mm": [round(float(r), 3) for r in self.residuals_mm],
+                "rms_residual_mm": round(float(rms), 3)}
         _write(path, data, "# Phase 3: ee_link -> camera_link, loaded by publish_calibration at start.\n"
                            "# translation [m], rotation quaternion (x, y, z, w), rpy [rad] for reading only.\n")
 

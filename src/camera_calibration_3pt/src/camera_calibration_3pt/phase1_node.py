@@ -71,7 +71,8 @@ class Phase1Recorder:
                 rospy.logwarn("phase 1: point refused: %s", err)
                 return False, f"point refused: {err}"
             self.points.append(tip)
-            self.marker_pub.publish(point_markers(self.config.world_frame, self.points, (1, 0.5, 0, 1), "tool_points"))
+            self.marker_pub.publish(point_markers(self.config.world_frame, self.points, (1, 0.5, 0, 1),
+                                                  "tool_points"))
             message = f"point {len(self.points)} at {[round(v, 4) for v in tip]} m"
             rospy.loginfo("phase 1: recorded %s", message)
             if len(self.points) == self.config.num_points:
@@ -91,7 +92,8 @@ class Phase1Recorder:
         except FileFormatError as err:
             rospy.logerr("phase 1: %s", err)
             return False, str(err)
-        rospy.loginfo("phase 1 done: %d points written to %s. Next: phase 2.", len(self.points), self.config.output_file)
+        rospy.loginfo("phase 1 done: %d points written to %s. Next: phase 2.", len(self.points),
+                      self.config.output_file)
         return True, f"{message}; wrote {self.config.output_file}"
 
     def reset(self):
@@ -112,7 +114,8 @@ class Phase1Recorder:
 def load_config() -> Phase1Config:
     d = Phase1Config()
     config = Phase1Config(
-        world_frame=rospy.get_param("~world_frame", d.world_frame), tip_frame=rospy.get_param("~tip_frame", d.tip_frame),
+        world_frame=rospy.get_param("~world_frame", d.world_frame),
+        tip_frame=rospy.get_param("~tip_frame", d.tip_frame),
         tip_offset_m=[float(v) for v in rospy.get_param("~tip_offset_m", d.tip_offset_m)],
         num_points=int(rospy.get_param("~num_points", d.num_points)),
         min_point_distance_m=float(rospy.get_param("~min_point_distance_m", d.min_point_distance_m)),

@@ -68,10 +68,10 @@ class Box:
         """
         lo = as_vec3(lo, "min")
         hi = as_vec3(hi, "max")
-        if any(h <= l for l, h in zip(lo, hi)):
+        if any(h <= low for low, h in zip(lo, hi)):
             raise GeometryError(f"max must be > min on every axis, got min {list(lo)} max {list(hi)}")
-        center = tuple((l + h) / 2.0 for l, h in zip(lo, hi))
-        size = tuple(h - l for l, h in zip(lo, hi))
+        center = tuple((low + h) / 2.0 for low, h in zip(lo, hi))
+        size = tuple(h - low for low, h in zip(lo, hi))
         return cls(center, size)
 
     @property
