@@ -26,12 +26,12 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_builder_inputs.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
-    SCD_PACKAGE_DIR="${PROJECT_SOURCE_DIR}")
+    SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
   target_link_libraries(scd_test_builder_core scd_builder ${GTEST_MAIN_LIBRARIES})
 endif()
 
 # Benchmark (bench/run_builder.sh): synthetic rack frames, ours vs liboctomap's insertPointCloud.
-add_executable(bench_builder bench/builder/bench_builder.cpp bench/builder/synthetic_rack.cpp)
+add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/synthetic_rack.cpp)
 target_link_libraries(bench_builder scd_builder)
 
 # ROS glue: PointCloud2 conversion and the node class (topics, tf filter, services).
@@ -45,7 +45,11 @@ target_link_libraries(scd_builder_ros scd_builder scd_ros_conversions ${catkin_L
 add_executable(octree_builder_node src/builder/octree_builder_node.cpp)
 target_link_libraries(octree_builder_node scd_builder_ros)
 
-install(TARGETS scd_builder_ros octree_builder_node bench_builder
+# Offline CLI: bag -> octree file, reading depth/clouds and tf with the rosbag C++ API.
+add_executable(build_octree src/builder/build_octree_main.cpp src/builder/bag_integration.cpp)
+target_link_libraries(build_octree scd_builder_ros)
+
+install(TARGETS scd_builder_ros octree_builder_node build_octree bench_builder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

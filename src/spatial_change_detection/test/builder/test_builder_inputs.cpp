@@ -83,7 +83,7 @@ TEST(SearchableSpace, LoadsTheSharedFormatAndRejectsBadBoxes)
 
 TEST(BuilderParams, ConfigFileListsExactlyTheParametersTheNodeReads)
 {
-  sb::YamlParamSource src(std::string(SCD_PACKAGE_DIR) + "/config/builder.yaml");
+  sb::YamlParamSource src(std::string(SCD_CONFIG_DIR) + "/builder.yaml");
   const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
   EXPECT_EQ(src.presentNames(), src.askedNames()) << "config/builder.yaml and readBuilderNodeConfig disagree";
   const sb::BuilderNodeConfig defaults;

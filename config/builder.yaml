@@ -1,6 +1,6 @@
 # Parameters of octree_builder_node (load into its private namespace; names as octomap_server's
-# where it has one). Every key here is read by src/builder/builder_params.cpp and checked against
-# it by test/builder/test_builder_inputs.cpp.
+# where it has one). Every key here is read by src/spatial_change_detection/src/builder/
+# builder_params.cpp; test/builder/test_builder_inputs.cpp checks the two agree.
 
 # --- map ----------------------------------------------------------------------------------------
 frame_id: world               # fixed frame of the map; clouds are transformed into it by tf
