@@ -60,9 +60,9 @@ def test_residuals_report_the_noise_level():
         result = solve_ee_to_camera(world, ee_poses, camera)
         assert len(result.residuals_mm) == 5
         rms.append(result.rms_residual_mm)
-        # 2 mm noise on a 0.4 m plane: the fit stays within centimetres and a few degrees.
-        assert np.linalg.norm(np.subtract(result.pose.translation, true.translation)) < 0.03
-        assert rotation_angle_deg(result.pose.matrix(), true.matrix()) < 3.0
+        # 2 mm noise on 5 points spread over 0.4 m: the pose stays within 1 cm and 1 degree.
+        assert np.linalg.norm(np.subtract(result.pose.translation, true.translation)) < 0.01
+        assert rotation_angle_deg(result.pose.matrix(), true.matrix()) < 1.0
     # Least squares absorbs 6 of the 15 degrees of freedom: rms ~ 2 mm * sqrt(3) * sqrt(9/15).
     assert 1.5 < np.median(rms) < 4.0
 
