@@ -49,7 +49,11 @@ target_link_libraries(octree_builder_node scd_builder_ros)
 add_executable(build_octree src/builder/build_octree_main.cpp src/builder/bag_integration.cpp)
 target_link_libraries(build_octree scd_builder_ros)
 
-install(TARGETS scd_builder_ros octree_builder_node build_octree bench_builder
+# Ground-truth check of a built tree against scenario_sim's truth YAML (used by the pipeline test).
+add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
+target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+install(TARGETS scd_builder_ros octree_builder_node build_octree bench_builder octree_truth_iou
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -60,4 +64,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(scd_rostest_octree_builder_node test/builder/octree_builder_node.test
     test/builder/octree_builder_node_rostest.cpp)
   target_link_libraries(scd_rostest_octree_builder_node scd_ros_conversions ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # Needs scenario_sim (make_scenario) and launch/playback.launch; run by rostest / run_tests.
+  add_rostest(test/builder/pipeline.test DEPENDENCIES octree_builder_node octree_truth_iou)
 endif()
