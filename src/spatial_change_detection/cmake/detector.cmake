@@ -39,7 +39,11 @@ add_executable(detector_node
 add_dependencies(detector_node ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS} ${${PROJECT_NAME}_EXPORTED_TARGETS})
 target_link_libraries(detector_node scd_ros_conversions scd_core ${catkin_LIBRARIES})
 
-install(TARGETS scd_core scd_ros_conversions scd_detect detector_node
+# Benchmark scene generator (bench/run_detector.sh at the workspace root runs it).
+add_executable(scd_bench_scenes bench/detector/make_scenes.cpp bench/detector/synthetic_scene.cpp)
+target_link_libraries(scd_bench_scenes scd_core)
+
+install(TARGETS detector_node scd_bench_scenes scd_core scd_detect scd_ros_conversions
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

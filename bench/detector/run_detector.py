@@ -1,0 +1,163 @@
+"""Runs the detector benchmark through the `detect` CLI and writes bench/results/detector.md."""
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import tempfile
+
+SIZES = [1, 4, 16, 64]
+RESOLUTION_M = 0.02
+FAST_REPEAT = 7
+THESIS_BUDGET_S = 60.0  # skip thesis where one run is predicted to take longer
+GEB079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt"
+RESULTS = os.path.join("bench", "results", "detector.md")
+
+
+def find_binary(name):
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+        path = os.path.join(prefix, "lib", "spatial_change_detection", name)
+        if prefix and os.access(path, os.X_OK):
+            return path
+    sys.exit("run_detector: %s not found in CMAKE_PREFIX_PATH (build, then source devel/setup.bash)" % name)
+
+
+def run_measured(args):
+    """Runs a command in a fresh child and returns its peak RSS [MiB] (ru_maxrss of that child)."""
+    probe = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]); "
+             "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss); sys.exit(r.returncode)")
+    out = subprocess.run([sys.executable, "-c", probe] + args, capture_output=True, text=True, check=True)
+    return int(out.stdout.strip().splitlines()[-1]) / 1024.0
+
+
+def detect(model, target, algorithm, repeat, json_path):
+    rss = run_measured([find_binary("detect"), "--model", model, "--target", target, "--algorithm", algorithm,
+                        "--repeat", str(repeat), "--json", json_path])
+    with open(json_path) as f:
+        report = json.load(f)
+    return report, rss
+
+
+def inside(cluster, change, slack):
+    return all(change["min"][i] - slack <= cluster["min"][i] and cluster["max"][i] <= change["max"][i] + slack
+               for i in range(3))
+
+
+def match(report, changes, slack):
+    """(changes found, clusters that lie inside a change of their kind, clusters)."""
+    clusters = report["clusters"]
+    explained = [c for c in clusters if any(c["kind"] == ch["kind"] and inside(c, ch, slack) for ch in changes)]
+    found = [ch for ch in changes if any(c["kind"] == ch["kind"] and inside(c, ch, slack) for c in clusters)]
+    return len(found), len(explained), len(clusters)
+
+
+def scenes(workdir, n):
+    out = os.path.join(workdir, "racks_%d" % n)
+    os.makedirs(out, exist_ok=True)
+    subprocess.run([find_binary("scd_bench_scenes"), "racks", str(n), str(RESOLUTION_M), out], check=True,
+                   capture_output=True)
+    with open(os.path.join(out, "changes.json")) as f:
+        return out, json.load(f)
+
+
+def bench_racks(workdir):
+    rows, thesis_prev = [], None
+    for n in SIZES:
+        print("run_detector: %d racks: generating" % n, flush=True)
+        out, changes = scenes(workdir, n)
+        model, target = os.path.join(out, "model.bt"), os.path.join(out, "target.bt")
+        print("run_detector: %d racks: fast x%d" % (n, FAST_REPEAT), flush=True)
+        fast, fast_rss = detect(model, target, "fast", FAST_REPEAT, os.path.join(out, "fast.json"))
+        row = {"racks": n, "fast_s": fast["timing"]["median_total_s"], "fast_rss": fast_rss,
+               "size_mb": os.path.getsize(model) / 1e6, "match": match(fast, changes, RESOLUTION_M)}
+        predicted = None if thesis_prev is None else thesis_prev[1] * (n / thesis_prev[0]) ** 2
+        if predicted is None or predicted <= THESIS_BUDGET_S:
+            print("run_detector: %d racks: thesis" % n, flush=True)
+            thesis, thesis_rss = detect(model, target, "thesis", 3 if n == 1 else 1, os.path.join(out, "thesis.json"))
+            row.update(thesis_s=thesis["timing"]["median_total_s"], thesis_rss=thesis_rss,
+                       same=thesis["clusters"] == fast["clusters"])
+            thesis_prev = (n, row["thesis_s"])
+        else:
+            row.update(thesis_predicted_s=predicted)
+        rows.append(row)
+    return rows
+
+
+def bench_real_map(workdir):
+    out = os.path.join(workdir, "geb079")
+    os.makedirs(out, exist_ok=True)
+    print("run_detector: geb079: placing 3 boxes and clearing one area", flush=True)
+    subprocess.run([find_binary("scd_bench_scenes"), "map", GEB079, out], check=True, capture_output=True)
+    with open(os.path.join(out, "changes.json")) as f:
+        changes = json.load(f)
+    report, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", FAST_REPEAT,
+                         os.path.join(out, "fast.json"))
+    return {"changes": changes, "report": report, "rss": rss, "match": match(report, changes, report["resolution"])}
+
+
+def growth(rows):
+    steps = []
+    for a, b in zip(rows, rows[1:]):
+        doublings = (b["racks"] // a["racks"]).bit_length() - 1
+        steps.append((b["fast_s"] / a["fast_s"]) ** (1.0 / doublings))
+    return steps
+
+
+def markdown(rows, real):
+    lines = ["# Detector benchmark", "",
+             "Command: `bench/run_detector.sh` (from the workspace root, devel/setup.bash sourced; `make bench` runs it).",
+             "Machine: %s, %d cores (shared with other jobs while measured), %s." % (
+                 platform.processor() or platform.machine(), os.cpu_count(), platform.platform()),
+             "Cycle = compare + cluster + volume filter, as timed inside `detect` (file loading excluded); "
+             "median of %d runs for `fast`, of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
+             "whole `detect` process (trees loaded + detection)." % FAST_REPEAT,
+             "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) along an aisle, 2 cm voxels, known "
+             "free aisle + rack volume, built top-down and pruned; target = model with 3 boxes removed and 3 added.",
+             "", "| racks | model .bt [MB] | fast median [ms] | thesis median [ms] | thesis / fast | fast peak RSS [MiB] "
+             "| thesis peak RSS [MiB] | fast growth per doubling | changes found / clusters explained / clusters |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    steps = [None] + growth(rows)
+    for row, step in zip(rows, steps):
+        if "thesis_s" in row:
+            thesis = "%.1f" % (1e3 * row["thesis_s"])
+            ratio = "%.0fx%s" % (row["thesis_s"] / row["fast_s"], "" if row["same"] else " (DIFFERENT clusters!)")
+            thesis_rss = "%.0f" % row["thesis_rss"]
+        else:
+            thesis = "skipped (predicted %.0f s, quadratic)" % row["thesis_predicted_s"]
+            ratio = "~%.0fx (predicted)" % (row["thesis_predicted_s"] / row["fast_s"])
+            thesis_rss = "-"
+        lines.append("| %d | %.2f | %.1f | %s | %s | %.0f | %s | %s | %d / %d / %d |" % (
+            row["racks"], row["size_mb"], 1e3 * row["fast_s"], thesis, ratio, row["fast_rss"], thesis_rss,
+            "-" if step is None else "%.2fx" % step, *row["match"]))
+    overall = (rows[-1]["fast_s"] / rows[0]["fast_s"]) ** (1.0 / 6.0)
+    lines += ["", "Fast growth per doubling of map size, 1 -> 64 racks overall: %.2fx." % overall,
+              "Targets (issue 3): 1 rack < 10 ms, 64 racks < 200 ms, fast >= 50x thesis at 16 racks, growth <= 2.2x.",
+              "", "## Real map: FR-079 corridor (geb079.bt, 8 cm)", ""]
+    rep = real["report"]
+    lines.append("Target = the map with 3 boxes of 0.48 m added in known free space and one 0.8 m area of wall cleared.")
+    lines.append("")
+    lines.append("| changes made | clusters found | changes found | clusters inside a change | fast median [ms] | peak RSS [MiB] |")
+    lines.append("|---|---|---|---|---|---|")
+    found, explained, total = real["match"]
+    lines.append("| %d (3 exceeding, 1 missing) | %d (%d exceeding, %d missing) | %d | %d | %.1f | %.0f |" % (
+        len(real["changes"]), total, rep["counts"]["exceeding"], rep["counts"]["missing"], found, explained,
+        1e3 * rep["timing"]["median_total_s"], real["rss"]))
+    lines.append("")
+    lines.append("Exactly the changes found: %s." % ("yes" if found == len(real["changes"]) == explained == total else "NO"))
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    with tempfile.TemporaryDirectory(prefix="scd_bench_detector_") as workdir:
+        rows = bench_racks(workdir)
+        real = bench_real_map(workdir)
+    os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
+    text = markdown(rows, real)
+    with open(RESULTS, "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
