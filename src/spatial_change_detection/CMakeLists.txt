@@ -20,6 +20,7 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   std_srvs
   tf2
+  tf2_msgs
   tf2_ros
   visualization_msgs
 )
@@ -32,10 +33,10 @@ generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES scd_core scd_ros_conversions
+  LIBRARIES scd_core scd_ros_conversions scd_builder scd_builder_ros
   CATKIN_DEPENDS
     diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters message_runtime
-    octomap_compat_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
+    octomap_compat_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
   DEPENDS OCTOMAP
 )
 

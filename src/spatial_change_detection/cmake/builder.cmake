@@ -1,5 +1,4 @@
 # Targets of the octree builder part (octree_builder_node, build_octree CLI, tests, bench).
-find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
 # ROS-free core: integrator, depth -> points, searchable-space file, parameters, octree files.
@@ -37,6 +36,7 @@ target_link_libraries(bench_builder scd_builder)
 # ROS glue: PointCloud2 conversion and the node class (topics, tf filter, services).
 add_library(scd_builder_ros
   src/builder/cloud_conversion.cpp
+  src/builder/occupancy_markers.cpp
   src/builder/octree_builder.cpp
 )
 add_dependencies(scd_builder_ros ${catkin_EXPORTED_TARGETS})
@@ -46,21 +46,21 @@ add_executable(octree_builder_node src/builder/octree_builder_node.cpp)
 target_link_libraries(octree_builder_node scd_builder_ros)
 
 # Offline CLI: bag -> octree file, reading depth/clouds and tf with the rosbag C++ API.
-add_executable(build_octree src/builder/build_octree_main.cpp src/builder/bag_integration.cpp)
+add_executable(build_octree src/builder/bag_integration.cpp src/builder/build_octree_main.cpp)
 target_link_libraries(build_octree scd_builder_ros)
 
 # Ground-truth check of a built tree against scenario_sim's truth YAML (used by the pipeline test).
 add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
 target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS scd_builder_ros octree_builder_node build_octree bench_builder octree_truth_iou
+install(TARGETS bench_builder build_octree octree_builder_node octree_truth_iou scd_builder_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
+  # rostest is found in detector.cmake (included first; catkin_lint flags a second find_package).
   add_rostest_gtest(scd_rostest_octree_builder_node test/builder/octree_builder_node.test
     test/builder/octree_builder_node_rostest.cpp)
   target_link_libraries(scd_rostest_octree_builder_node scd_ros_conversions ${catkin_LIBRARIES} ${GTEST_LIBRARIES})

@@ -3,6 +3,7 @@
 #include <octomap_compat_msgs/Octomap.h>
 
 #include "spatial_change_detection/builder/cloud_conversion.h"
+#include "spatial_change_detection/builder/occupancy_markers.h"
 #include "spatial_change_detection/builder/octree_file.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
@@ -43,6 +44,7 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
       });
   binary_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_binary", 1, true);
   full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
   save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
   reset_srv_ = pnh_.advertiseService("reset", &OctreeBuilder::onReset, this);
   if (config_.publish_rate_hz > 0.)
@@ -113,6 +115,8 @@ void OctreeBuilder::publishMaps()
     full_pub_.publish(msg);
   else
     ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the full map: %s", error.c_str());
+  if (markers_pub_.getNumSubscribers() > 0)  // only build the cubes when RViz is watching
+    markers_pub_.publish(occupiedCellMarkers(*tree_, config_.frame_id, msg.header.stamp));
   dirty_ = false;
 }
 

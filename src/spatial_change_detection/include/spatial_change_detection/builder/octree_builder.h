@@ -3,7 +3,8 @@
  * @brief The ROS side of octree_builder_node: what octomap_server does for mapping, on scd_builder.
  *
  * Subscribes:  cloud_in (sensor_msgs/PointCloud2), through a tf2 message filter to ~frame_id
- * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz)
+ * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz),
+ *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed)
  * Services:    ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt),
  *              ~reset (std_srvs/Empty; clears the map)
  */
@@ -62,7 +63,7 @@ private:
   FastIntegrator integrator_;
   std::unique_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud points_;  // reused between clouds
-  ros::Publisher binary_pub_, full_pub_;
+  ros::Publisher binary_pub_, full_pub_, markers_pub_;
   ros::ServiceServer save_srv_, reset_srv_;
   ros::Timer publish_timer_;
   ros::Time last_stamp_;
