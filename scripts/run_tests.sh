@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the workspace: gtests and rostests registered in the packages' CMakeLists
-# (through catkin's run_tests), then the pytest suites under src/ and tests/. All results land as
-# JUnit XML in build/test_results; catkin_test_results sums them. Exits non-zero on any failure, on
+# (through catkin's run_tests), then the pytest suites of each package and of tests/. All results land
+# as JUnit XML in build/test_results; scripts/test_totals.py sums them. Exits non-zero on any failure, on
 # any error, or when no test ran at all.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -26,29 +26,26 @@ if [ "$run_tests_rc" -ne 0 ]; then
   tail -n 40 "$root/build/run_tests.log"
 fi
 
-echo "== pytest (src/ and tests/) =="
-/usr/bin/python3 -m pytest src tests -q -p no:cacheprovider --import-mode=importlib \
-  --junitxml="$results/pytest/pytest.xml" -o junit_family=xunit1
-pytest_rc=$?
+echo "== pytest (each package's test/ directory, tests/, eval/tests/) =="
+# One pytest process per directory: packages' test helpers (conftest.py, shared fixtures) have
+# the same module names, which cannot share one interpreter.
+pytest_rc=0
+for dir in src/*/test tests eval/tests; do
+  [ -d "$dir" ] && [ -n "$(find "$dir" -name 'test_*.py' -print -quit)" ] || continue
+  name=$(echo "$dir" | tr '/' '_')
+  echo "-- $dir"
+  /usr/bin/python3 -m pytest "$dir" -q -p no:cacheprovider --junitxml="$results/pytest/$name.xml" \
+    -o junit_family=xunit1
+  rc=$?
+  # 5: no tests collected in a directory that has test files: a defect, not a pass.
+  [ "$rc" -eq 0 ] || pytest_rc=1
+done
 
 echo "== totals =="
-summary=$(catkin_test_results --all "$results" 2>&1 | tail -n 200)
-echo "$summary" | grep -vE '^Skipping' | tail -n 60
-line=$(echo "$summary" | grep -E '^Summary:' | tail -n 1)
-tests=$(echo "$line" | sed -nE 's/.* ([0-9]+) tests.*/\1/p')
-errors=$(echo "$line" | sed -nE 's/.* ([0-9]+) errors.*/\1/p')
-failures=$(echo "$line" | sed -nE 's/.* ([0-9]+) failures.*/\1/p')
-skipped=$(echo "$line" | sed -nE 's/.* ([0-9]+) skipped.*/\1/p')
-tests=${tests:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
-failed=$((errors + failures))
-passed=$((tests - failed - skipped))
-echo "$passed passed, $failed failed, $skipped skipped"
-
-if [ "$tests" -eq 0 ]; then
-  echo "run_tests.sh: no test ran" >&2
-  exit 1
-fi
-if [ "$failed" -ne 0 ] || [ "$run_tests_rc" -ne 0 ] || { [ "$pytest_rc" -ne 0 ] && [ "$pytest_rc" -ne 5 ]; }; then
+/usr/bin/python3 scripts/test_totals.py "$results"
+totals_rc=$?
+[ "$totals_rc" -eq 2 ] && echo "run_tests.sh: no test ran" >&2
+if [ "$totals_rc" -ne 0 ] || [ "$run_tests_rc" -ne 0 ] || [ "$pytest_rc" -ne 0 ]; then
   exit 1
 fi
 exit 0
