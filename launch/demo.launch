@@ -1,0 +1,31 @@
+<?xml version="1.0"?>
+<!-- The live chain of `make demo`: octree files -> detector_node -> wm_json_bridge -> journal.
+     roslaunch launch/demo.launch mode:=octree model_file:=$(pwd)/before.bt target_file:=$(pwd)/after.bt
+     roslaunch launch/demo.launch mode:=regions regions_file:=$(pwd)/regions.yaml target_file:=$(pwd)/after.bt -->
+<launch>
+  <!-- "octree" (model octree vs target octree) or "regions" (World Model regions vs target octree) -->
+  <arg name="mode" default="octree"/>
+  <!-- .bt/.ot files to compare (model_file only in octree mode) -->
+  <arg name="model_file" default=""/>
+  <arg name="target_file"/>
+  <!-- regions YAML, e.g. from `rosrun wm_json_bridge wm_to_regions` (regions mode) -->
+  <arg name="regions_file" default=""/>
+  <!-- World Model the updates are attributed to -->
+  <arg name="world_model" default="$(dirname)/../config/world_model_example.json"/>
+  <!-- journal of JSON update documents -->
+  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/demo_updates.jsonl"/>
+  <!-- show the markers in RViz -->
+  <arg name="rviz" default="false"/>
+
+  <include file="$(dirname)/detect.launch">
+    <arg name="mode" value="$(arg mode)"/>
+    <arg name="model_file" value="$(arg model_file)"/>
+    <arg name="target_file" value="$(arg target_file)"/>
+    <arg name="regions_file" value="$(arg regions_file)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <include file="$(dirname)/wm_bridge.launch">
+    <arg name="model" value="$(arg world_model)"/>
+    <arg name="journal" value="$(arg journal)"/>
+  </include>
+</launch>

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The whole story on the example World Model (config/world_model_example.json):
+#   1. reality drifts from the model: box_b3 is taken away, an unmodelled box is put on rack_r2;
+#   2. a robot drives along the aisle twice (simulated RGB-D recordings: before and after);
+#   3. each recording becomes an octree (build_octree);
+#   4. the detector compares them in octree mode, and the "after" octree with regions generated
+#      from the World Model (regions mode);
+#   5. the live ROS chain (file2octomap_msg -> detector_node -> wm_json_bridge) turns the
+#      inconsistencies into JSON World Model updates naming the objects, in a durable journal.
+# Output: demo_output/ (bags, octrees, reports, journal). Run through `make demo`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+export PATH=/usr/bin:$PATH
+set +u
+# shellcheck disable=SC1091
+source devel/setup.bash
+set -u
+
+out=${DEMO_OUTPUT:-$root/demo_output}
+model=$root/config/world_model_example.json
+mkdir -p "$out"
+rm -f "$out"/journal_*.jsonl*
+step() { printf '\n== %s ==\n' "$*"; }
+
+step "1. scenes: the World Model, and reality after people moved boxes"
+rosrun wm_json_bridge wm_validate "$model"
+rosrun wm_json_bridge wm_to_scene "$model" -o "$out/before_scene.yaml"
+rosrun wm_json_bridge wm_to_scene "$model" -o "$out/after_scene.yaml" \
+  --remove box_b3 --add-box box_new:BNA20:2.2,-0.32,0.35
+echo "reality: box_b3 removed; unmodelled box 'box_new' (BNA20) on rack_r2 level 0"
+
+step "2. two simulated aisle passes (Kinect-like noise, a different calibration error each)"
+rosrun scenario_sim make_scenario "$out/before_scene.yaml" --trajectory aisle --frames 40 --seed 1 --out "$out/before.bag"
+rosrun scenario_sim make_scenario "$out/after_scene.yaml" --trajectory aisle --frames 40 --seed 2 --out "$out/after.bag"
+
+step "3. octrees from the recordings (2 cm)"
+rosrun spatial_change_detection build_octree --bag "$out/before.bag" --out "$out/before.bt" --resolution 0.02
+rosrun spatial_change_detection build_octree --bag "$out/after.bag" --out "$out/after.bt" --resolution 0.02
+
+step "4. offline detection, both modes"
+rosrun wm_json_bridge wm_to_regions "$model" --out "$out/regions.yaml"
+rosrun spatial_change_detection detect --model "$out/before.bt" --target "$out/after.bt" --json "$out/octree_mode.json"
+rosrun spatial_change_detection detect --regions "$out/regions.yaml" --target "$out/after.bt" --json "$out/regions_mode.json"
+scripts/demo/print_report.py "$out/octree_mode.json" "octree mode (before.bt vs after.bt)"
+scripts/demo/print_report.py "$out/regions_mode.json" "regions mode (World Model regions vs after.bt)"
+
+step "5. live: detector_node + wm_json_bridge -> JSON World Model updates"
+port=$((20000 + RANDOM % 20000))
+export ROS_MASTER_URI=http://localhost:$port
+run_live() {  # mode, extra detect.launch args...
+  local mode=$1; shift
+  # One journal per mode: the bridge tracks inconsistencies across cycles, and a switch of mode
+  # would otherwise read as every earlier inconsistency disappearing.
+  local journal=$out/journal_$mode.jsonl
+  roslaunch -p "$port" launch/demo.launch mode:="$mode" journal:="$journal" "$@" >"$out/live_$mode.log" 2>&1 &
+  local launch_pid=$!
+  if ! scripts/demo/wait_for_journal.py "$journal" 1 90; then
+    echo "no World Model update arrived in live $mode mode; see $out/live_$mode.log" >&2
+  fi
+  sleep 2  # let the bridge finish the cycle it is writing
+  kill -INT "$launch_pid" 2>/dev/null || true
+  wait "$launch_pid" 2>/dev/null || true
+}
+run_live octree model_file:="$out/before.bt" target_file:="$out/after.bt"
+run_live regions regions_file:="$out/regions.yaml" target_file:="$out/after.bt"
+
+for mode in octree regions; do
+  step "World Model updates, $mode mode (journal: $out/journal_$mode.jsonl)"
+  rosrun wm_json_bridge wm_journal "$out/journal_$mode.jsonl"
+done
+echo
+echo "demo output in $out"
