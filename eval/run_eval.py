@@ -32,7 +32,7 @@ def parse_args(argv):
 def progress(total):
     """tqdm bar and a tick(description) callback."""
     from tqdm import tqdm
-    bar = tqdm(total=total, unit="step", dynamic_ncols=True)
+    bar = tqdm(total=total, unit="step", dynamic_ncols=True, mininterval=2.0)
 
     def tick(what):
         bar.set_description(what[:60])

@@ -77,8 +77,8 @@ def merged_cloud(bag_path, world_frame="world", leaf_m=0.01, crop=None, stride=1
     clouds = []
     for msg in frames:
         depth = np.frombuffer(msg.data, dtype="<u2").reshape(msg.height, msg.width)
-        pose = _matrix(buf.lookup_transform_core(world_frame, msg.header.frame_id,
-                                            msg.header.stamp).transform)
+        pose = _matrix(buf.lookup_transform_core(
+            world_frame, msg.header.frame_id, msg.header.stamp).transform)
         pts = depth_points(depth, k, stride) @ pose[:3, :3].T + pose[:3, 3]
         if crop is not None:
             lo, hi = np.asarray(crop[0]), np.asarray(crop[1])

@@ -8,7 +8,7 @@ EVAL_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REPRO_DIR = os.path.join(EVAL_DIR, "scenarios", "repro")
 SECOND_DIR = os.path.join(EVAL_DIR, "scenarios", "second")
 # World box the prototype's merged clouds are cut to: the reproduction's searchable space.
-REPRO_CROP = ((-1.25, -0.65, 0.36), (1.25, 0.65, 1.40))
+REPRO_CROP = ((-1.25, -0.65, 0.37), (1.28, 0.68, 1.40))
 
 
 def repro(frames=60, resolution="vga"):
@@ -29,7 +29,8 @@ def ci(frames=12):
 
 
 def _second(name, a, b, searchable, **kw):
-    scenes = {"a": os.path.join(SECOND_DIR, f"{a}.yaml"), "b": os.path.join(SECOND_DIR, f"{b}.yaml")}
+    scenes = {"a": os.path.join(SECOND_DIR, f"{a}.yaml"),
+              "b": os.path.join(SECOND_DIR, f"{b}.yaml")}
     return DataSet(name, scenes, [("a", "b"), ("b", "a")],
                    searchable=os.path.join(SECOND_DIR, searchable), with_prototype=False, **kw)
 

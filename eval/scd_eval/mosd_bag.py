@@ -52,8 +52,11 @@ def write_capture_bag(path, capture: Capture, width=640, height=480, world="worl
     img = Image(height=height, width=width, encoding="16UC1", is_bigendian=0, step=2 * width,
                 data=depth_mm(capture, width, height).tobytes())
     img.header = info.header
+    # The builder reads in bag-time order and needs camera_info before the first image: give the
+    # info (and tf) an earlier bag time than the image; the header stamps stay equal.
+    before = rospy.Time.from_sec(STAMP_S - 0.01)
     with rosbag.Bag(path, "w") as bag:
-        bag.write("/tf_static", TFMessage(transforms=[tf]), stamp)
-        bag.write("/tf", TFMessage(transforms=[tf]), stamp)
-        bag.write("/camera/depth_registered/camera_info", info, stamp)
+        bag.write("/tf_static", TFMessage(transforms=[tf]), before)
+        bag.write("/tf", TFMessage(transforms=[tf]), before)
+        bag.write("/camera/depth_registered/camera_info", info, before)
         bag.write("/camera/depth_registered/image_raw", img, stamp)

@@ -11,10 +11,13 @@ NAMES = tuple(str(n) for n in range(33, 43))
 
 
 def dataset(data_dir=MOSD_DIR):
-    """DataSet of the ten captures learn33..learn42; pairs: consecutive + 9 random."""
+    """DataSet of the ten captures learn33..learn42; pairs: consecutive + 9 random.
+
+    Octrees at 2 cm (the builder's documented setting for small objects): the objects are cups,
+    bowls and tins of 5-15 cm, two or three cells wide at the 5 cm default."""
     scenes = {n: os.path.join(data_dir, f"learn{n}.pcd") for n in NAMES}
     return DataSet("real/mOSD", scenes, mosd.pairs(list(NAMES)), frames=1, resolution="vga",
-                   trajectory="static camera", with_prototype=True)
+                   trajectory="static camera", with_prototype=True, octree_resolution_m=0.02)
 
 
 def record(pipe, ds, tick):

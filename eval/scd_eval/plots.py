@@ -13,14 +13,15 @@ def roc(scores, kind, path, title):
     """One line per ratio through the volume thresholds, the default config and the
     dissertation's best point, on FPR/TPR axes [%]."""
     fig, ax = plt.subplots(figsize=(5.5, 5))
-    for ratio in grid.RATIOS:
+    # Lines of equal ratios often coincide: decreasing marker sizes keep each one visible.
+    for ratio, size, style in zip(grid.RATIOS, (11, 7, 4), ("-", "--", ":")):
         pts = []
         for v in grid.VOLUMES_M3:
             s = scores.get(grid.label(ratio, v), {}).get(kind)
             if s is not None and s.tpr is not None and s.fpr is not None:
                 pts.append((100 * s.fpr, 100 * s.tpr, v))
         if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-",
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=size, ls=style,
                     label=f"ratio {100 * ratio:g} % (volume 0.0001 → 0.004 m³)")
     d = scores.get(grid.DEFAULT, {}).get(kind)
     if d is not None and d.tpr is not None and d.fpr is not None:

@@ -49,10 +49,10 @@ def regions_from_truth(truth, aisle=None):
             lo_x = x0 - geo.length_m / 2 + geo.post_width_m + CLEARANCE_M
             hi_x = x0 + geo.length_m / 2 - geo.post_width_m - CLEARANCE_M
             for k, (a, b) in enumerate(_free_intervals(lo_x, hi_x, on_level)):
+                lo = [a, y0 - geo.depth_m / 2 + 0.05, z0 + CLEARANCE_M]
+                hi = [b, y0 + geo.depth_m / 2 - 0.05, z_hi]
                 regions[f"free_{rack.id}_l{level}_{k}"] = _region(
-                    f"rack {rack.id} level {level} free", [a, y0 - geo.depth_m / 2 + 0.05,
-                                                            z0 + CLEARANCE_M],
-                    [b, y0 + geo.depth_m / 2 - 0.05, z_hi], "free")
+                    f"rack {rack.id} level {level} free", lo, hi, "free")
     if aisle:
         regions["free_aisle"] = _region("aisle", aisle[0], aisle[1], "free")
     return {"frame_id": "world", "regions": regions}

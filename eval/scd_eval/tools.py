@@ -83,7 +83,8 @@ class Pipeline:
         import scenario_sim
         src = os.path.dirname(scenario_sim.__file__)
         here = os.path.dirname(os.path.abspath(__file__))
-        return tree_hash(glob.glob(os.path.join(src, "*.py")) + [os.path.join(here, "noisy_sim.py")])
+        return tree_hash(glob.glob(os.path.join(src, "*.py"))
+                         + [os.path.join(here, "noisy_sim.py")])
 
     def simulate(self, scene, seed, trajectory="arm", frames=20, resolution="qvga",
                  extra_args=(), noise_scale=1.0):

@@ -7,8 +7,8 @@ frame_id: world
 objects:
   - id: rack_r1
     type: rack
-    pose: {position: [0.0, 0.0, 0.0], rpy_deg: [0, 0, 0]}
-    rack: {length_m: 2.4, depth_m: 1.2, height_m: 2.0, level_heights_m: [0.35, 0.85],
+    pose: {position: [0.013, 0.021, 0.0], rpy_deg: [0, 0, 0]}   # off the voxel grid, see README
+    rack: {length_m: 2.4, depth_m: 1.2, height_m: 2.0, level_heights_m: [0.362, 0.862],
            slope_height_m: 1.45, slope_angle_deg: 8.0}
   - id: box_a
     type: small_box
