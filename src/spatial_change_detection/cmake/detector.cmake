@@ -67,6 +67,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
     test/test_fast_vs_thesis.cpp
+    test/test_robustness.cpp
   )
   target_link_libraries(scd_test_core scd_core)
 

@@ -1,7 +1,8 @@
 // `fast`: overlap counts by one root-to-cell descent per query (plus the subtree under it), and
 // clustering by union-find over cell ids with hash lookups of the 26 neighbour positions.
 // Query cells of one tree are disjoint, so each node of the other tree is visited by at most one
-// query: comparison is O(N * depth + M), clustering O(N * 26 * depths present).
+// query: comparison is O(N * depth + M), clustering O(N * 26 * depths present). The tolerance
+// ring is one descent per query over integer key ranges: O(depth + (2k+1)^3) for a finest cell.
 #include <numeric>
 #include <unordered_map>
 
@@ -11,22 +12,24 @@ namespace spatial_change_detection
 {
 namespace
 {
-void countSubtree(const octomap::OcTree& tree, const octomap::OcTreeNode* node, OverlapCount* count)
+void countSubtree(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const EvidenceRule& rule,
+                  OverlapCount* count)
 {
   if (!tree.nodeHasChildren(node))
   {
-    ++count->known;
-    count->occupied += tree.isNodeOccupied(node) ? 1 : 0;
+    const Evidence evidence = rule.classify(tree.isNodeOccupied(node), node->getLogOdds());
+    count->known += evidence != Evidence::None ? 1 : 0;
+    count->occupied += evidence == Evidence::Occupied ? 1 : 0;
     return;
   }
   for (unsigned pos = 0; pos < 8; ++pos)
   {
     if (tree.nodeChildExists(node, pos))
-      countSubtree(tree, tree.getNodeChild(node, pos), count);
+      countSubtree(tree, tree.getNodeChild(node, pos), rule, count);
   }
 }
 
-OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query)
+OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query, const EvidenceRule& rule)
 {
   OverlapCount count;
   const octomap::OcTreeNode* node = tree.getRoot();
@@ -42,8 +45,81 @@ OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query)
       return count;  // unknown space
     node = tree.getNodeChild(node, pos);
   }
-  countSubtree(tree, node, &count);
+  countSubtree(tree, node, rule, &count);
   return count;
+}
+
+/// Inclusive ranges of finest-voxel keys per axis.
+struct KeyRange
+{
+  std::array<std::int64_t, 3> lo, hi;
+};
+
+KeyRange rangeOf(const Cell& cell)
+{
+  KeyRange range;
+  const int shift = kMaxDepth - cell.depth;
+  for (int i = 0; i < 3; ++i)
+  {
+    range.lo[i] = static_cast<std::int64_t>(cell.index[i]) << shift;
+    range.hi[i] = range.lo[i] + (std::int64_t{ 1 } << shift) - 1;
+  }
+  return range;
+}
+
+bool intersects(const KeyRange& a, const KeyRange& b)
+{
+  for (int i = 0; i < 3; ++i)
+    if (a.hi[i] < b.lo[i] || b.hi[i] < a.lo[i])
+      return false;
+  return true;
+}
+
+bool inside(const KeyRange& inner, const KeyRange& outer)
+{
+  for (int i = 0; i < 3; ++i)
+    if (inner.lo[i] < outer.lo[i] || inner.hi[i] > outer.hi[i])
+      return false;
+  return true;
+}
+
+/**
+ * True if a leaf under `node` (the cube `cell`) that the tree classifies occupied intersects
+ * `grown` but not `query`. Descends only into nodes that intersect `grown` and are not inside
+ * `query` (their leaves all overlap the query), so it visits O(depth + ring voxels) nodes.
+ */
+bool occupiedInRing(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const Cell& cell,
+                    const KeyRange& grown, const KeyRange& query)
+{
+  const KeyRange range = rangeOf(cell);
+  if (!intersects(range, grown) || inside(range, query))
+    return false;
+  if (!tree.nodeHasChildren(node))
+    return !intersects(range, query) && tree.isNodeOccupied(node);
+  for (unsigned pos = 0; pos < 8; ++pos)
+  {
+    if (tree.nodeChildExists(node, pos) &&
+        occupiedInRing(tree, tree.getNodeChild(node, pos), cell.child(static_cast<int>(pos)), grown, query))
+      return true;
+  }
+  return false;
+}
+
+bool occupiedNearby(const octomap::OcTree& tree, const Cell& query, int ring_voxels)
+{
+  const octomap::OcTreeNode* root = tree.getRoot();
+  if (!root)
+    return false;
+  const KeyRange cell = rangeOf(query);
+  KeyRange grown = cell;
+  for (int i = 0; i < 3; ++i)
+  {
+    grown.lo[i] -= ring_voxels;
+    grown.hi[i] += ring_voxels;
+  }
+  Cell root_cell;
+  root_cell.depth = 0;
+  return occupiedInRing(tree, root, root_cell, grown, cell);
 }
 
 class UnionFind
@@ -118,23 +194,32 @@ class FastAlgorithm : public DetectionAlgorithm
 public:
   Algorithm kind() const override { return Algorithm::Fast; }
 
-  std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other) const override
+  std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                          const EvidenceRule& rule, int ring_voxels) const override
   {
     std::vector<OverlapCount> counts;
     counts.reserve(queries.size());
     for (const Cell& query : queries)
-      counts.push_back(countUnder(other, query));
+    {
+      counts.push_back(countUnder(other, query, rule));
+      // The ring only matters for cells the ratio test already flags (saves most lookups).
+      OverlapCount& count = counts.back();
+      if (ring_voxels > 0 && count.known > 0)
+        count.occupied_nearby = occupiedNearby(other, query, ring_voxels);
+    }
     return counts;
   }
 
-  std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree) const override
+  std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,
+                                         const EvidenceRule& rule) const override
   {
     std::vector<OverlapCount> counts(boxes.size());
     for (std::size_t i = 0; i < boxes.size(); ++i)
     {
       forEachLeaf(tree, &boxes[i], [&](const Cell& leaf) {
-        ++counts[i].known;
-        counts[i].occupied += leaf.occupied ? 1 : 0;
+        const Evidence evidence = rule.classify(leaf);
+        counts[i].known += evidence != Evidence::None ? 1 : 0;
+        counts[i].occupied += evidence == Evidence::Occupied ? 1 : 0;
       });
     }
     return counts;

@@ -3,7 +3,9 @@
 // count those that overlap (nested iteration, O(N * M)). Clustering: a queue of all cells; pop a
 // seed, flood it by scanning the remaining queue for neighbours of each flooded cell (O(N^2)).
 // The one deliberate difference from the text: the flood is transitive (neighbours of
-// neighbours join), which is what "flood fill" and the published figures show.
+// neighbours join), which is what "flood fill" and the published figures show. The extensions
+// (tolerance ring, probability margins) are done the same brute-force way: every leaf box is
+// tested against the query box grown by the tolerance.
 #include <list>
 
 #include "spatial_change_detection/algorithm.h"
@@ -15,26 +17,33 @@ namespace
 struct LeafBox
 {
   BoundingBox box;
-  bool occupied;
+  bool occupied;  ///< the tree's classification (blocks in the tolerance ring)
+  Evidence evidence;
 };
 
-std::vector<LeafBox> allLeafBoxes(const octomap::OcTree& tree)
+std::vector<LeafBox> allLeafBoxes(const octomap::OcTree& tree, const EvidenceRule& rule)
 {
   std::vector<LeafBox> leaves;
   const double resolution = tree.getResolution();
-  forEachLeaf(tree, nullptr, [&](const Cell& leaf) { leaves.push_back({ leaf.box(resolution), leaf.occupied }); });
+  forEachLeaf(tree, nullptr,
+              [&](const Cell& leaf) { leaves.push_back({ leaf.box(resolution), leaf.occupied, rule.classify(leaf) }); });
   return leaves;
 }
 
-OverlapCount countOverlapping(const BoundingBox& query, const std::vector<LeafBox>& leaves)
+/// `ring`: the query grown by the tolerance (null: no ring test).
+OverlapCount countOverlapping(const BoundingBox& query, const BoundingBox* ring, const std::vector<LeafBox>& leaves)
 {
   OverlapCount count;
   for (const LeafBox& leaf : leaves)
   {
     if (query.overlaps(leaf.box))
     {
-      ++count.known;
-      count.occupied += leaf.occupied ? 1 : 0;
+      count.known += leaf.evidence != Evidence::None ? 1 : 0;
+      count.occupied += leaf.evidence == Evidence::Occupied ? 1 : 0;
+    }
+    else if (ring && leaf.occupied && ring->overlaps(leaf.box))
+    {
+      count.occupied_nearby = true;
     }
   }
   return count;
@@ -45,23 +54,31 @@ class ThesisAlgorithm : public DetectionAlgorithm
 public:
   Algorithm kind() const override { return Algorithm::Thesis; }
 
-  std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other) const override
+  std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                          const EvidenceRule& rule, int ring_voxels) const override
   {
-    const std::vector<LeafBox> leaves = allLeafBoxes(other);
+    const std::vector<LeafBox> leaves = allLeafBoxes(other, rule);
+    const double resolution = other.getResolution(), grow = 2.0 * ring_voxels * resolution;
     std::vector<OverlapCount> counts;
     counts.reserve(queries.size());
     for (const Cell& query : queries)
-      counts.push_back(countOverlapping(query.box(other.getResolution()), leaves));
+    {
+      const BoundingBox box = query.box(resolution);
+      const Vec3& size = box.size();
+      const BoundingBox ring(box.center(), { size[0] + grow, size[1] + grow, size[2] + grow });
+      counts.push_back(countOverlapping(box, ring_voxels > 0 ? &ring : nullptr, leaves));
+    }
     return counts;
   }
 
-  std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree) const override
+  std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,
+                                         const EvidenceRule& rule) const override
   {
-    const std::vector<LeafBox> leaves = allLeafBoxes(tree);
+    const std::vector<LeafBox> leaves = allLeafBoxes(tree, rule);
     std::vector<OverlapCount> counts;
     counts.reserve(boxes.size());
     for (const BoundingBox& box : boxes)
-      counts.push_back(countOverlapping(box, leaves));
+      counts.push_back(countOverlapping(box, nullptr, leaves));
     return counts;
   }
 

@@ -19,6 +19,7 @@ void visitNode(const octomap::OcTree& tree, const octomap::OcTreeNode* node, con
   {
     Cell leaf = cell;
     leaf.occupied = tree.isNodeOccupied(node);
+    leaf.log_odds = node->getLogOdds();
     visit(leaf);
     return;
   }
@@ -109,12 +110,20 @@ void clipCell(const Cell& cell, const BoundingBox& clip, double resolution, std:
     clipCell(cell.child(pos), clip, resolution, out);
 }
 
-std::vector<Cell> occupiedCells(const octomap::OcTree& tree, const BoundingBox* clip)
+EvidenceRule EvidenceRule::fromProbabilities(double free_max_probability, double occupied_min_probability)
+{
+  EvidenceRule rule;
+  rule.free_max_log_odds = octomap::logodds(free_max_probability);
+  rule.occupied_min_log_odds = octomap::logodds(occupied_min_probability);
+  return rule;
+}
+
+std::vector<Cell> occupiedCells(const octomap::OcTree& tree, const BoundingBox* clip, const EvidenceRule& rule)
 {
   std::vector<Cell> cells;
   const double resolution = tree.getResolution();
   forEachLeaf(tree, clip, [&](const Cell& leaf) {
-    if (!leaf.occupied)
+    if (rule.classify(leaf) != Evidence::Occupied)
       return;
     if (clip)
       clipCell(leaf, *clip, resolution, &cells);

@@ -29,21 +29,51 @@ std::string checkResolutions(const octomap::OcTree& model, const octomap::OcTree
   return text.str();
 }
 
-/// The occupied cells of `tree` (cut to the searchable box) that the other tree contradicts.
-std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const octomap::OcTree& tree,
-                                    const octomap::OcTree& other, const BoundingBox* clip, double ratio)
+EvidenceRule evidenceRule(const DetectionConfig& config)
 {
-  const std::vector<Cell> occupied = occupiedCells(tree, clip);
-  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other);
+  return EvidenceRule::fromProbabilities(config.free_max_probability, config.occupied_min_probability);
+}
+
+/// tolerance_m in whole voxels, rounded up (a tolerance a hair above a voxel multiple from
+/// decimal rounding, e.g. 0.06 / 0.02, stays that multiple).
+int toleranceVoxels(double tolerance_m, double resolution)
+{
+  return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
+}
+
+/// The occupied cells of `tree` (cut to the searchable box) that the other tree contradicts:
+/// the ratio test over the overlapping leaves, and no occupied leaf within the tolerance ring.
+std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const octomap::OcTree& tree,
+                                    const octomap::OcTree& other, const BoundingBox* clip, double ratio,
+                                    const DetectionConfig& config)
+{
+  const EvidenceRule rule = evidenceRule(config);
+  const std::vector<Cell> occupied = occupiedCells(tree, clip, rule);
+  const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
+  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other, rule, ring);
   std::vector<Cell> inconsistent;
   for (std::size_t i = 0; i < occupied.size(); ++i)
   {
     const OverlapCount& count = counts[i];
     // known == 0: the other tree never observed this space, so it is no evidence either way.
-    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio)
+    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio && !count.occupied_nearby)
       inconsistent.push_back(occupied[i]);
   }
   return inconsistent;
+}
+
+/// The box shrunk by margin_m on every side; false if nothing is left.
+bool shrinkBox(const BoundingBox& box, double margin_m, BoundingBox* out)
+{
+  Vec3 size = box.size();
+  for (double& edge : size)
+  {
+    edge -= 2.0 * margin_m;
+    if (!(edge > kGeometryEpsilonM))
+      return false;
+  }
+  *out = BoundingBox(box.center(), size, box.state());
+  return true;
 }
 
 Cluster regionCluster(const Region& region, const BoundingBox& box, std::size_t known)
@@ -104,8 +134,8 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
     return result;
   const auto algorithm = makeAlgorithm(config.algorithm);
   const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
-  const auto exceeding = contradictedCells(*algorithm, target, model, clip, config.exceeding_ratio);
-  const auto missing = contradictedCells(*algorithm, model, target, clip, config.missing_ratio);
+  const auto exceeding = contradictedCells(*algorithm, target, model, clip, config.exceeding_ratio, config);
+  const auto missing = contradictedCells(*algorithm, model, target, clip, config.missing_ratio, config);
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();
@@ -129,18 +159,24 @@ DetectionResult detectRegionChanges(const std::vector<Region>& regions, const oc
   if (!result.ok())
     return result;
   const auto algorithm = makeAlgorithm(config.algorithm);
-  // Each region is cut to the searchable box; a region wholly outside it is not checked.
+  // Each region is cut to the searchable box; a region wholly outside it is not checked. Its
+  // inside is then shrunk by the tolerance: what lies that close to the region's boundary may be
+  // a neighbour shifted by the calibration error (a region thinner than 2 tolerances is skipped).
   std::vector<const Region*> checked;
-  std::vector<BoundingBox> boxes;
+  std::vector<BoundingBox> boxes, insides;
   for (const Region& region : regions)
   {
-    BoundingBox box = region.box;
+    BoundingBox box = region.box, inside;
     if (config.searchable && !region.box.intersection(config.searchable->box, &box))
+      continue;
+    if (!shrinkBox(box, config.tolerance_m, &inside))
       continue;
     checked.push_back(&region);
     boxes.push_back(box);
+    insides.push_back(inside);
   }
-  const std::vector<OverlapCount> counts = algorithm->countInBoxes(boxes, target);
+  const EvidenceRule rule = evidenceRule(config);
+  const std::vector<OverlapCount> counts = algorithm->countInBoxes(insides, target, rule);
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();
@@ -155,7 +191,7 @@ DetectionResult detectRegionChanges(const std::vector<Region>& regions, const oc
     if (region.box.state() == BoxState::Free && ratio > config.exceeding_ratio)
     {
       std::vector<Cluster> found;
-      clusterAndFilter(*algorithm, Kind::Exceeding, occupiedCells(target, &boxes[i]), resolution,
+      clusterAndFilter(*algorithm, Kind::Exceeding, occupiedCells(target, &insides[i], rule), resolution,
                        config.volume_threshold_m3, &found);
       for (Cluster& cluster : found)
       {

@@ -53,9 +53,27 @@ std::string DetectionConfig::validate() const
     return "missing_ratio must be in [0, 1], got " + std::to_string(missing_ratio);
   if (!std::isfinite(volume_threshold_m3) || volume_threshold_m3 < 0.0)
     return "volume_threshold_m3 must be finite and >= 0, got " + std::to_string(volume_threshold_m3);
+  if (!std::isfinite(tolerance_m) || tolerance_m < 0.0)
+    return "tolerance_m must be finite and >= 0, got " + std::to_string(tolerance_m);
+  if (!isRatio(free_max_probability))
+    return "free_max_probability must be in [0, 1], got " + std::to_string(free_max_probability);
+  if (!isRatio(occupied_min_probability))
+    return "occupied_min_probability must be in [0, 1], got " + std::to_string(occupied_min_probability);
   if (searchable)
     return validateBox(searchable->box);
   return "";
+}
+
+DetectionConfig DetectionConfig::spec()
+{
+  DetectionConfig config;
+  config.exceeding_ratio = 0.0;
+  config.missing_ratio = 0.0;
+  config.volume_threshold_m3 = 0.001;
+  config.tolerance_m = 0.0;
+  config.free_max_probability = 1.0;
+  config.occupied_min_probability = 0.0;
+  return config;
 }
 
 }  // namespace spatial_change_detection

@@ -16,9 +16,11 @@ constexpr double kRes = 0.1;
 class OctreeMode : public ::testing::TestWithParam<scd::Algorithm>
 {
 protected:
+  /// SPEC §3 exactly: these tests pin the specified semantics (the robust defaults are tested
+  /// in test_robustness.cpp).
   scd::DetectionConfig config() const
   {
-    scd::DetectionConfig c;
+    scd::DetectionConfig c = scd::DetectionConfig::spec();
     c.algorithm = GetParam();
     c.volume_threshold_m3 = 0.0;
     return c;

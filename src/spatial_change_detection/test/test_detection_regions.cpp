@@ -24,6 +24,7 @@ protected:
   void SetUp() override
   {
     target_ = freeSpace(kRes, { 0, 0, 0 }, { 2, 2, 2 });
+    config_ = scd::DetectionConfig::spec();  // SPEC §3 exactly
     config_.algorithm = GetParam();
     config_.volume_threshold_m3 = 0.0;
     config_.missing_ratio = 0.1;

@@ -32,22 +32,44 @@ void addRandomBlocks(std::mt19937* rng, octomap::OcTree* tree, int count, double
   }
 }
 
-std::unique_ptr<octomap::OcTree> randomTree(unsigned seed, unsigned variant)
+/// Single voxels with weak evidence (log-odds between the clamping bounds), as few sensor hits
+/// or misses leave them: what the probability margins act on.
+void addWeakVoxels(std::mt19937* rng, octomap::OcTree* tree, int count)
+{
+  const float values[] = { -1.2f, -0.6f, -0.3f, 0.2f, 0.5f, 1.0f };
+  std::uniform_int_distribution<int> cell(0, kVoxels - 1), value(0, 5);
+  for (int i = 0; i < count; ++i)
+    tree->setNodeValue((cell(*rng) + 0.5) * kRes, (cell(*rng) + 0.5) * kRes, (cell(*rng) + 0.5) * kRes,
+                       values[value(*rng)], true);
+}
+
+std::unique_ptr<octomap::OcTree> randomTree(unsigned seed, unsigned variant, bool weak_voxels)
 {
   std::mt19937 base(seed);
   auto tree = std::make_unique<octomap::OcTree>(kRes);
   addRandomBlocks(&base, tree.get(), 60, 0.2);  // shared layout, partly unknown
   std::mt19937 change(seed * 7919u + variant);
   addRandomBlocks(&change, tree.get(), 15, 0.5);  // what differs between model and target
+  if (weak_voxels)
+    addWeakVoxels(&change, tree.get(), 150);
   scd_test::finish(tree.get());
   return tree;
 }
 
-scd::DetectionConfig randomConfig(std::mt19937* rng)
+/// SPEC §3 semantics with random ratios, volume threshold and searchable box; with `extensions`
+/// also a random tolerance (0 to 2 voxels, not always a voxel multiple) and probability margins.
+scd::DetectionConfig randomConfig(std::mt19937* rng, bool extensions)
 {
   const double ratios[] = { 0.0, 0.1, 0.25, 0.5, 1.0 };
   std::uniform_int_distribution<int> pick(0, 4);
-  scd::DetectionConfig config;
+  scd::DetectionConfig config = scd::DetectionConfig::spec();
+  if (extensions)
+  {
+    const double tolerances[] = { 0.0, 0.05, 0.1, 0.15, 0.2 };
+    config.tolerance_m = tolerances[pick(*rng)];
+    config.free_max_probability = std::bernoulli_distribution(0.5)(*rng) ? 0.35 : 1.0;
+    config.occupied_min_probability = std::bernoulli_distribution(0.5)(*rng) ? 0.65 : 0.0;
+  }
   config.exceeding_ratio = ratios[pick(*rng)];
   config.missing_ratio = ratios[pick(*rng)];
   config.volume_threshold_m3 = std::bernoulli_distribution(0.5)(*rng) ? 0.0 : 0.003;
@@ -95,14 +117,19 @@ void expectSameClusters(const scd::DetectionResult& fast, const scd::DetectionRe
 }
 }  // namespace
 
-TEST(FastVsThesis, OctreeModeGivesIdenticalClustersOnRandomTrees)
+class FastVsThesis : public ::testing::TestWithParam<bool>
 {
+};
+
+TEST_P(FastVsThesis, OctreeModeGivesIdenticalClustersOnRandomTrees)
+{
+  const bool extensions = GetParam();
   std::size_t total_clusters = 0;
   for (unsigned seed = 1; seed <= 60; ++seed)
   {
-    const auto model = randomTree(seed, 1), target = randomTree(seed, 2);
+    const auto model = randomTree(seed, 1, extensions), target = randomTree(seed, 2, extensions);
     std::mt19937 rng(seed);
-    scd::DetectionConfig config = randomConfig(&rng);
+    scd::DetectionConfig config = randomConfig(&rng, extensions);
     config.algorithm = scd::Algorithm::Fast;
     const auto fast = scd::detectOctreeChanges(*model, *target, config);
     config.algorithm = scd::Algorithm::Thesis;
@@ -113,14 +140,15 @@ TEST(FastVsThesis, OctreeModeGivesIdenticalClustersOnRandomTrees)
   EXPECT_GT(total_clusters, 60u);  // the trees really differ: the comparison is not vacuous
 }
 
-TEST(FastVsThesis, RegionsModeGivesIdenticalClustersOnRandomTrees)
+TEST_P(FastVsThesis, RegionsModeGivesIdenticalClustersOnRandomTrees)
 {
+  const bool extensions = GetParam();
   std::size_t total_clusters = 0;
   for (unsigned seed = 100; seed < 160; ++seed)
   {
-    const auto target = randomTree(seed, 3);
+    const auto target = randomTree(seed, 3, extensions);
     std::mt19937 rng(seed);
-    scd::DetectionConfig config = randomConfig(&rng);
+    scd::DetectionConfig config = randomConfig(&rng, extensions);
     const auto regions = randomRegions(&rng);
     config.algorithm = scd::Algorithm::Fast;
     const auto fast = scd::detectRegionChanges(regions, *target, config);
@@ -131,3 +159,26 @@ TEST(FastVsThesis, RegionsModeGivesIdenticalClustersOnRandomTrees)
   }
   EXPECT_GT(total_clusters, 60u);
 }
+
+// The tolerance must really change results on these trees, or the test above proves little.
+TEST(FastVsThesisExtensions, TheRandomExtensionsChangeTheResults)
+{
+  std::size_t differing = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed)
+  {
+    const auto model = randomTree(seed, 1, true), target = randomTree(seed, 2, true);
+    scd::DetectionConfig config = scd::DetectionConfig::spec();
+    config.volume_threshold_m3 = 0.0;
+    const std::size_t plain = scd::detectOctreeChanges(*model, *target, config).clusters.size();
+    config.tolerance_m = 0.1;
+    config.free_max_probability = 0.35;
+    config.occupied_min_probability = 0.65;
+    differing += scd::detectOctreeChanges(*model, *target, config).clusters.size() != plain ? 1 : 0;
+  }
+  EXPECT_GT(differing, 10u);
+}
+
+INSTANTIATE_TEST_SUITE_P(SpecAndExtensions, FastVsThesis, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? std::string("WithExtensions") : std::string("SpecExact");
+                         });

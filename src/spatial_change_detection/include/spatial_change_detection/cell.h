@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -28,7 +29,8 @@ struct Cell
 {
   std::array<std::uint32_t, 3> index{ { 0, 0, 0 } };
   int depth = kMaxDepth;
-  bool occupied = false;
+  bool occupied = false;  ///< the tree's own classification (log-odds >= its occupancy threshold)
+  float log_odds = 0.0f;  ///< the leaf's occupancy log-odds (clipped parts keep the leaf's)
 
   /// Packed (depth, index) for hashing; unique per cube.
   std::uint64_t id() const;
@@ -46,6 +48,35 @@ struct Cell
 bool operator<(const Cell& a, const Cell& b);
 bool operator==(const Cell& a, const Cell& b);
 
+/// What a leaf says about its space, after the probability margins.
+enum class Evidence
+{
+  Free,      ///< classified free, probability <= the free maximum
+  Occupied,  ///< classified occupied, probability >= the occupied minimum
+  None       ///< between the margins: treated as unknown
+};
+
+/**
+ * The probability margins of DetectionConfig (free_max_probability, occupied_min_probability) as
+ * log-odds, applied on top of the tree's own free/occupied classification. The default rule
+ * (no margins) takes every leaf as the tree classifies it, as SPEC §3 does.
+ */
+struct EvidenceRule
+{
+  float free_max_log_odds = std::numeric_limits<float>::infinity();
+  float occupied_min_log_odds = -std::numeric_limits<float>::infinity();
+
+  /// From probabilities in [0, 1] (1 and 0 = no margin).
+  static EvidenceRule fromProbabilities(double free_max_probability, double occupied_min_probability);
+  Evidence classify(bool occupied, float log_odds) const
+  {
+    if (occupied)
+      return log_odds >= occupied_min_log_odds ? Evidence::Occupied : Evidence::None;
+    return log_odds <= free_max_log_odds ? Evidence::Free : Evidence::None;
+  }
+  Evidence classify(const Cell& leaf) const { return classify(leaf.occupied, leaf.log_odds); }
+};
+
 using CellVisitor = std::function<void(const Cell&)>;
 
 /**
@@ -62,9 +93,10 @@ void forEachLeaf(const octomap::OcTree& tree, const BoundingBox* clip, const Cel
 void clipCell(const Cell& cell, const BoundingBox& clip, double resolution, std::vector<Cell>* out);
 
 /**
- * The occupied leaves of `tree` overlapping `clip` (all if null), clipped to it, sorted.
+ * The leaves of `tree` that are evidence of occupied space under `rule`, overlapping `clip` (all
+ * if null), clipped to it, sorted.
  */
-std::vector<Cell> occupiedCells(const octomap::OcTree& tree, const BoundingBox* clip);
+std::vector<Cell> occupiedCells(const octomap::OcTree& tree, const BoundingBox* clip, const EvidenceRule& rule = {});
 
 }  // namespace spatial_change_detection
 

@@ -31,6 +31,11 @@ struct SearchableBox
   BoundingBox box;
 };
 
+/**
+ * Robust defaults, measured on simulated recordings with a per-recording calibration error (see
+ * the package README): tolerance_m, the probability margins and missing_ratio deviate from the
+ * SPEC §3 reading. DetectionConfig::spec() gives the exact SPEC §3 semantics.
+ */
 struct DetectionConfig
 {
   /// Octree mode: an occupied target cell is exceeding if occupied/known model leaves under it
@@ -38,8 +43,25 @@ struct DetectionConfig
   double exceeding_ratio = 0.0;
   /// Octree mode: an occupied model cell is missing if occupied/known target leaves under it is
   /// <= this. Regions mode: an occupied region is missing if its occupied fraction is < this
-  /// (so 0 never reports a region missing). [0..1]
-  double missing_ratio = 0.0;
+  /// (so 0 never reports a region missing; the default 0.05 is for regions mode: in octree
+  /// mode it only differs from 0 for coarse model cells over >= 20 target leaves). [0..1]
+  double missing_ratio = 0.05;
+  /**
+   * How far a surface may move between two recordings (calibration error, noise) [m], >= 0.
+   * Octree mode: a cell is inconsistent only if, besides the ratio test, no leaf of the other
+   * tree that the tree classifies occupied overlaps the cell's box grown by this on every side
+   * (rounded up to whole voxels; leaves overlapping the cell itself are left to the ratio test).
+   * Regions mode: every region is shrunk by this on every side before it is checked. 0 = SPEC.
+   */
+  double tolerance_m = 0.04;
+  /// A leaf is evidence of free space only if the tree classifies it free and its occupancy
+  /// probability is <= this; free leaves above it count as unknown. >= the tree's occupancy
+  /// threshold (0.5 by default) = every free leaf (SPEC). [0..1]
+  double free_max_probability = 0.4;
+  /// A leaf is evidence of occupied space only if the tree classifies it occupied and its
+  /// occupancy probability is >= this; occupied leaves below it count as unknown (they still
+  /// block as possible surfaces in the tolerance test). <= the tree's threshold = SPEC. [0..1]
+  double occupied_min_probability = 0.5;
   /// Clusters with less summed cell volume are dropped [m^3], >= 0.
   double volume_threshold_m3 = 0.001;
   /// Compare only inside this box; none = all space.
@@ -49,6 +71,10 @@ struct DetectionConfig
   /// @return empty if valid, else what is wrong (ratios outside [0, 1] or NaN, negative volume,
   ///         searchable box with min >= max or non-finite corners).
   std::string validate() const;
+
+  /// The exact SPEC §3 semantics (the dissertation's, ratios 0): no tolerance, every known leaf
+  /// is evidence, volume threshold 0.001 m^3.
+  static DetectionConfig spec();
 };
 
 }  // namespace spatial_change_detection

@@ -24,6 +24,9 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--exceeding-ratio", &o->config.exceeding_ratio },
     { "--missing-ratio", &o->config.missing_ratio },
     { "--volume-threshold", &o->config.volume_threshold_m3 },
+    { "--tolerance", &o->config.tolerance_m },
+    { "--free-max-probability", &o->config.free_max_probability },
+    { "--occupied-min-probability", &o->config.occupied_min_probability },
   };
   if (paths.count(flag))
   {
@@ -36,6 +39,19 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
       return true;
     *error = flag + " needs a number, got '" + value + "'";
     return false;
+  }
+  if (flag == "--semantics")
+  {
+    // Resets every detection parameter, so it must come before the flags that override some.
+    if (value != "robust" && value != "spec")
+    {
+      *error = "--semantics must be robust or spec, got '" + value + "'";
+      return false;
+    }
+    const Algorithm algorithm = o->config.algorithm;
+    o->config = value == "spec" ? DetectionConfig::spec() : DetectionConfig();
+    o->config.algorithm = algorithm;
+    return true;
   }
   if (flag == "--algorithm")
   {
@@ -94,10 +110,13 @@ bool parseCliOptions(int argc, char** argv, CliOptions* options, std::string* er
 std::string cliUsage()
 {
   return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
-         "              [--exceeding-ratio 0] [--missing-ratio 0] [--volume-threshold 0.001]\n"
-         "              [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
+         "              [--semantics robust|spec] [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
+         "              [--volume-threshold 0.001] [--tolerance 0.04] [--free-max-probability 0.4]\n"
+         "              [--occupied-min-probability 0.5] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
-         "Ratios are fractions 0..1; --volume-threshold in m^3; --repeat N reports the median cycle time.\n"
+         "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3; --tolerance in m.\n"
+         "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins, ratios 0);\n"
+         "later flags override single values. --repeat N reports the median cycle time.\n"
          "Exit status: 0 done, 1 bad input (file, tree, regions, resolution), 2 usage error.\n";
 }
 

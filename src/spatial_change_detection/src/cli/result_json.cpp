@@ -83,7 +83,10 @@ void writeReportJson(const RunReport& r, std::ostream& out)
       << ",\n  \"algorithm\": " << quote(toString(r.config.algorithm))
       << ",\n  \"exceeding_ratio\": " << number(r.config.exceeding_ratio)
       << ",\n  \"missing_ratio\": " << number(r.config.missing_ratio)
-      << ",\n  \"volume_threshold\": " << number(r.config.volume_threshold_m3) << ",\n";
+      << ",\n  \"volume_threshold\": " << number(r.config.volume_threshold_m3)
+      << ",\n  \"tolerance\": " << number(r.config.tolerance_m)
+      << ",\n  \"free_max_probability\": " << number(r.config.free_max_probability)
+      << ",\n  \"occupied_min_probability\": " << number(r.config.occupied_min_probability) << ",\n";
   writeTiming(r, out);
   out << "  \"counts\": {\"exceeding\": " << exceeding << ", \"missing\": " << r.result.clusters.size() - exceeding
       << "},\n  \"clusters\": [";
