@@ -22,6 +22,6 @@
   <exec_depend>python3-jsonschema</exec_depend>
 
   <test_depend>rostest</test_depend>
-  <test_depend>scenario_sim</test_depend>
+  <exec_depend>scenario_sim</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

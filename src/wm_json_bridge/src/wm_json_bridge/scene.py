@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scenario_sim.catalog import PALLETS_M, SMALL_BOXES_M
 
 from . import transforms
 
@@ -32,21 +33,9 @@ SCENE_TYPES = {
     "unknown_object": "box",
 }
 
-#: scenario_sim catalogue [L, W, H] in m (SPEC §6), for --add-box MODEL and for `model:` keys.
-CATALOGUE = {
-    "06432_large": (0.594, 0.396, 0.314),
-    "06432_small": (0.396, 0.297, 0.213),
-    "06422": (0.594, 0.396, 0.214),
-    "BNA20": (0.600, 0.400, 0.200),
-    "ANC20": (0.400, 0.300, 0.200),
-    "00081": (1.150, 0.800, 0.730),
-    "63396": (1.200, 1.000, 0.910),
-    "CCF75": (1.200, 1.000, 0.900),
-    "CAF75": (1.200, 1.000, 0.900),
-    "CCF60": (1.200, 1.000, 0.900),
-    "16396": (1.130, 0.970, 0.860),
-    "17306": (1.130, 0.970, 0.700),
-}
+#: scenario_sim catalogue [L, W, H] in m (SPEC §6), for --add-box MODEL and for `model:` keys: the
+#: simulator's own table, so the two never disagree.
+CATALOGUE = {**SMALL_BOXES_M, **PALLETS_M}
 
 
 @dataclass
