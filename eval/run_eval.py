@@ -72,7 +72,7 @@ def write_set_report(out, ds, results, scores, margin, lines):
     lines += ["### Per pair (default parameters)", "",
               report.pair_table(bench.per_pair_scores(results, margin), t7), ""]
     if results:
-        pick = max(results, key=lambda r: sum(r.truth.counts()[:2]))   # the busiest pair
+        pick = results[0]   # the first pair (reproduction: 1 -> 2, the CI miniature's pair)
         png = f"pair_{stem}.png"
         plots.pair_view(pick.truth, pick.detections[grid.DEFAULT], os.path.join(out, png),
                         f"{tag}: {pick.model} → {pick.target}, default parameters")
@@ -85,6 +85,7 @@ def main(argv=None):
     for name in args.sets.split(","):
         if name == "repro":
             sets.append(datasets.repro(args.frames, args.resolution))
+            sets.append(datasets.repro_ideal(args.frames, args.resolution))
         elif name == "second":
             sets += datasets.second(args.frames, args.resolution)
         elif name == "mosd":

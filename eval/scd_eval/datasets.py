@@ -61,3 +61,13 @@ def mosd():
     """The real captures (mosd_bench)."""
     from . import mosd_bench
     return mosd_bench.dataset()
+
+
+def repro_ideal(frames=60, resolution="vga"):
+    """The reproduction recorded without sensor noise and without calibration error: the
+    prototype's own assumption ("exactly the same if there were no changes"), and an upper
+    bound for the detector. Default parameters only."""
+    ds = repro(frames, resolution)
+    ds.name, ds.sim_args, ds.with_grid = "reproduction/ideal", ("--ideal",
+                                                                "--no-calibration-error"), False
+    return ds
