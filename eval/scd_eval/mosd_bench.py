@@ -6,7 +6,8 @@ from . import grid, mosd
 from .bench import DataSet, PairResult, Recording
 from .reports_in import load_detections, load_prototype, octree_resolution
 
-MOSD_DIR = "/work/shared/data/mosd"
+# Where the captures are read from (never copied into the repo); MOSD_DIR overrides.
+MOSD_DIR = os.environ.get("MOSD_DIR", "/work/shared/data/mosd")
 NAMES = tuple(str(n) for n in range(33, 43))
 
 
