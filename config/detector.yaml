@@ -14,8 +14,12 @@ regions_check_period_s: 1.0  # how often the regions params are re-read [s] (als
 # --- Comparison ---------------------------------------------------------------------------------
 exceeding_ratio: 0.0         # [dyn] octree: occupied target cell is exceeding if occupied/known model leaves under it <= this;
                              #       regions: free region is exceeding if its occupied fraction > this
-missing_ratio: 0.0           # [dyn] octree: occupied model cell is missing if occupied/known target leaves under it <= this;
-                             #       regions: occupied region is missing if its occupied fraction < this (0 = never; use ~0.2)
+missing_ratio: 0.05          # [dyn] octree: occupied model cell is missing if occupied/known target leaves under it <= this;
+                             #       regions: occupied region is missing if its occupied fraction < this (0 = never)
+tolerance_m: 0.04            # [dyn] calibration/noise tolerance [m], rounded up to voxels: a cell is inconsistent only if no
+                             #       occupied leaf of the other tree lies within it; regions are shrunk by it (0 = SPEC §3)
+free_max_probability: 0.45   # [dyn] free leaves are evidence only if occupancy probability <= this (1 = SPEC §3)
+occupied_min_probability: 0.6  # [dyn] occupied leaves are evidence only if probability >= this (0 = SPEC §3)
 algorithm: fast              # [dyn] "fast" (near-linear) or "thesis" (the dissertation's nested loops; same results, slow)
 
 # --- Searchable space ---------------------------------------------------------------------------

@@ -22,6 +22,9 @@
   <arg name="searchable_file" default=""/>
   <!-- Parameter file (every parameter, commented) -->
   <arg name="config" default="$(dirname)/../config/detector.yaml"/>
+  <!-- "robust" (config/detector.yaml: calibration tolerance, probability margins) or "spec" (SPEC §3
+       exactly: config/detector_spec.yaml loaded on top) -->
+  <arg name="semantics" default="robust"/>
   <!-- Start RViz with config/detector.rviz -->
   <arg name="rviz" default="false"/>
 
@@ -38,6 +41,7 @@
 
   <node pkg="spatial_change_detection" type="detector_node" name="detector" output="screen">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval semantics == 'spec')" command="load" file="$(dirname)/../config/detector_spec.yaml"/>
     <param name="mode" value="$(arg mode)"/>
     <param name="regions_namespace" value="$(arg regions_namespace)"/>
     <param name="searchable_file" value="$(arg searchable_file)"/>

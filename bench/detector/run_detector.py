@@ -31,9 +31,9 @@ def run_measured(args):
     return int(out.stdout.strip().splitlines()[-1]) / 1024.0
 
 
-def detect(model, target, algorithm, repeat, json_path):
+def detect(model, target, algorithm, repeat, json_path, extra=()):
     rss = run_measured([find_binary("detect"), "--model", model, "--target", target, "--algorithm", algorithm,
-                        "--repeat", str(repeat), "--json", json_path])
+                        "--repeat", str(repeat), "--json", json_path] + list(extra))
     with open(json_path) as f:
         report = json.load(f)
     return report, rss
@@ -91,8 +91,10 @@ def bench_real_map(workdir):
     subprocess.run([find_binary("scd_bench_scenes"), "map", GEB079, out], check=True, capture_output=True)
     with open(os.path.join(out, "changes.json")) as f:
         changes = json.load(f)
+    # SPEC semantics: the cleared "wall" is the front voxel layer of a thicker wall, which the
+    # default 1-voxel (8 cm here) tolerance absorbs on purpose (it looks like a 1-voxel shift).
     report, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", FAST_REPEAT,
-                         os.path.join(out, "fast.json"))
+                         os.path.join(out, "fast.json"), ["--semantics", "spec"])
     return {"changes": changes, "report": report, "rss": rss, "match": match(report, changes, report["resolution"])}
 
 
@@ -112,6 +114,8 @@ def markdown(rows, real):
              "Cycle = compare + cluster + volume filter, as timed inside `detect` (file loading excluded); "
              "median of %d runs for `fast`, of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
              "whole `detect` process (trees loaded + detection)." % FAST_REPEAT,
+             "Detection parameters: the `detect` defaults (robust: tolerance_m 0.04, free_max_probability 0.45, "
+             "occupied_min_probability 0.6, missing_ratio 0.05; see the package README).",
              "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) along an aisle, 2 cm voxels, known "
              "free aisle + rack volume, built top-down and pruned; target = model with 3 boxes removed and 3 added.",
              "", "| racks | model .bt [MB] | fast median [ms] | thesis median [ms] | thesis / fast | fast peak RSS [MiB] "
@@ -135,7 +139,9 @@ def markdown(rows, real):
               "Targets (issue 3): 1 rack < 10 ms, 64 racks < 200 ms, fast >= 50x thesis at 16 racks, growth <= 2.2x.",
               "", "## Real map: FR-079 corridor (geb079.bt, 8 cm)", ""]
     rep = real["report"]
-    lines.append("Target = the map with 3 boxes of 0.48 m added in known free space and one 0.8 m area of wall cleared.")
+    lines.append("Target = the map with 3 boxes of 0.48 m added in known free space and one 0.8 m area of wall cleared. "
+                 "Run with `--semantics spec`: the cleared cells are the front voxel layer of a thicker wall, which "
+                 "the default tolerance (rounded up to one 8 cm voxel) absorbs by design (it finds the 3 boxes only).")
     lines.append("")
     lines.append("| changes made | clusters found | changes found | clusters inside a change | fast median [ms] | peak RSS [MiB] |")
     lines.append("|---|---|---|---|---|---|")

@@ -2,7 +2,8 @@
 // clustering by union-find over cell ids with hash lookups of the 26 neighbour positions.
 // Query cells of one tree are disjoint, so each node of the other tree is visited by at most one
 // query: comparison is O(N * depth + M), clustering O(N * 26 * depths present). The tolerance
-// ring is one descent per query over integer key ranges: O(depth + (2k+1)^3) for a finest cell.
+// ring (only for cells the ratio test flags) is one descent per cell over integer key ranges:
+// O(depth + (2k+1)^3) for a finest cell.
 #include <numeric>
 #include <unordered_map>
 
@@ -105,7 +106,7 @@ bool occupiedInRing(const octomap::OcTree& tree, const octomap::OcTreeNode* node
   return false;
 }
 
-bool occupiedNearby(const octomap::OcTree& tree, const Cell& query, int ring_voxels)
+bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_voxels)
 {
   const octomap::OcTreeNode* root = tree.getRoot();
   if (!root)
@@ -195,19 +196,22 @@ public:
   Algorithm kind() const override { return Algorithm::Fast; }
 
   std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
-                                          const EvidenceRule& rule, int ring_voxels) const override
+                                          const EvidenceRule& rule) const override
   {
     std::vector<OverlapCount> counts;
     counts.reserve(queries.size());
     for (const Cell& query : queries)
-    {
       counts.push_back(countUnder(other, query, rule));
-      // The ring only matters for cells the ratio test already flags (saves most lookups).
-      OverlapCount& count = counts.back();
-      if (ring_voxels > 0 && count.known > 0)
-        count.occupied_nearby = occupiedNearby(other, query, ring_voxels);
-    }
     return counts;
+  }
+
+  std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                   int ring_voxels) const override
+  {
+    std::vector<bool> nearby(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      nearby[i] = occupiedInRing(other, queries[i], ring_voxels);
+    return nearby;
   }
 
   std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,

@@ -30,8 +30,7 @@ std::vector<LeafBox> allLeafBoxes(const octomap::OcTree& tree, const EvidenceRul
   return leaves;
 }
 
-/// `ring`: the query grown by the tolerance (null: no ring test).
-OverlapCount countOverlapping(const BoundingBox& query, const BoundingBox* ring, const std::vector<LeafBox>& leaves)
+OverlapCount countOverlapping(const BoundingBox& query, const std::vector<LeafBox>& leaves)
 {
   OverlapCount count;
   for (const LeafBox& leaf : leaves)
@@ -41,12 +40,19 @@ OverlapCount countOverlapping(const BoundingBox& query, const BoundingBox* ring,
       count.known += leaf.evidence != Evidence::None ? 1 : 0;
       count.occupied += leaf.evidence == Evidence::Occupied ? 1 : 0;
     }
-    else if (ring && leaf.occupied && ring->overlaps(leaf.box))
-    {
-      count.occupied_nearby = true;
-    }
   }
   return count;
+}
+
+/// An occupied leaf overlapping `ring` (the query grown by the tolerance) but not the query.
+bool occupiedInRing(const BoundingBox& query, const BoundingBox& ring, const std::vector<LeafBox>& leaves)
+{
+  for (const LeafBox& leaf : leaves)
+  {
+    if (leaf.occupied && ring.overlaps(leaf.box) && !query.overlaps(leaf.box))
+      return true;
+  }
+  return false;
 }
 
 class ThesisAlgorithm : public DetectionAlgorithm
@@ -55,20 +61,30 @@ public:
   Algorithm kind() const override { return Algorithm::Thesis; }
 
   std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
-                                          const EvidenceRule& rule, int ring_voxels) const override
+                                          const EvidenceRule& rule) const override
   {
     const std::vector<LeafBox> leaves = allLeafBoxes(other, rule);
-    const double resolution = other.getResolution(), grow = 2.0 * ring_voxels * resolution;
     std::vector<OverlapCount> counts;
     counts.reserve(queries.size());
     for (const Cell& query : queries)
+      counts.push_back(countOverlapping(query.box(other.getResolution()), leaves));
+    return counts;
+  }
+
+  std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                   int ring_voxels) const override
+  {
+    const std::vector<LeafBox> leaves = allLeafBoxes(other, EvidenceRule{});
+    const double resolution = other.getResolution(), grow = 2.0 * ring_voxels * resolution;
+    std::vector<bool> nearby(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i)
     {
-      const BoundingBox box = query.box(resolution);
+      const BoundingBox box = queries[i].box(resolution);
       const Vec3& size = box.size();
       const BoundingBox ring(box.center(), { size[0] + grow, size[1] + grow, size[2] + grow });
-      counts.push_back(countOverlapping(box, ring_voxels > 0 ? &ring : nullptr, leaves));
+      nearby[i] = occupiedInRing(box, ring, leaves);
     }
-    return counts;
+    return nearby;
   }
 
   std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,
@@ -78,7 +94,7 @@ public:
     std::vector<OverlapCount> counts;
     counts.reserve(boxes.size());
     for (const BoundingBox& box : boxes)
-      counts.push_back(countOverlapping(box, nullptr, leaves));
+      counts.push_back(countOverlapping(box, leaves));
     return counts;
   }
 

@@ -49,17 +49,25 @@ std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const o
 {
   const EvidenceRule rule = evidenceRule(config);
   const std::vector<Cell> occupied = occupiedCells(tree, clip, rule);
-  const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
-  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other, rule, ring);
+  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other, rule);
   std::vector<Cell> inconsistent;
   for (std::size_t i = 0; i < occupied.size(); ++i)
   {
     const OverlapCount& count = counts[i];
     // known == 0: the other tree never observed this space, so it is no evidence either way.
-    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio && !count.occupied_nearby)
+    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio)
       inconsistent.push_back(occupied[i]);
   }
-  return inconsistent;
+  // The ring only for the few cells the ratio test flags (most occupied cells agree).
+  const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
+  if (ring == 0)
+    return inconsistent;
+  const std::vector<bool> nearby = algorithm.occupiedNearby(inconsistent, other, ring);
+  std::vector<Cell> kept;
+  for (std::size_t i = 0; i < inconsistent.size(); ++i)
+    if (!nearby[i])
+      kept.push_back(inconsistent[i]);
+  return kept;
 }
 
 /// The box shrunk by margin_m on every side; false if nothing is left.

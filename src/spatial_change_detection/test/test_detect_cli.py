@@ -102,3 +102,19 @@ def test_bad_inputs_exit_with_a_message(tmp_path, moved_box):
     assert result.returncode == 1 and "size must be finite and > 0" in result.stderr
     assert run("--model", moved_box[0], "--json", out).returncode == 2
     assert run("--model", moved_box[0], "--target", moved_box[1], "--json", out, "--exceeding-ratio", "x").returncode == 2
+
+
+def test_tolerance_absorbs_a_one_voxel_shift_and_semantics_spec_restores_spec(tmp_path):
+    model = scene(tmp_path / "model.bt", [((1.0, 0.2, 0.2), (1.1, 1.8, 1.8))])  # a wall
+    target = scene(tmp_path / "target.bt", [((1.1, 0.2, 0.2), (1.2, 1.8, 1.8))])  # seen 0.1 m off
+    out = tmp_path / "out.json"
+    assert run("--model", model, "--target", target, "--tolerance", 0.1, "--json", out).returncode == 0
+    report = json.loads(out.read_text())
+    assert report["counts"] == {"exceeding": 0, "missing": 0}
+    assert report["tolerance"] == pytest.approx(0.1)
+    assert {"free_max_probability", "occupied_min_probability"} <= set(report)
+    assert run("--model", model, "--target", target, "--semantics", "spec", "--json", out).returncode == 0
+    report = json.loads(out.read_text())
+    assert report["counts"] == {"exceeding": 1, "missing": 1}
+    assert (report["tolerance"], report["free_max_probability"], report["occupied_min_probability"]) == (0, 1, 0)
+    assert run("--model", model, "--target", target, "--semantics", "loose", "--json", out).returncode == 2

@@ -30,3 +30,13 @@ def test_detector_yaml_defaults_match_the_cfg_defaults():
         values = yaml.safe_load(f)
     for param in DetectorConfig.config_description["parameters"]:
         assert values[param["name"]] == param["default"], param["name"]
+
+
+def test_detector_spec_yaml_sets_the_spec_values_of_node_params():
+    """config/detector_spec.yaml (detect.launch semantics:=spec) = DetectionConfig::spec()."""
+    with open(os.path.join(ROOT, "config", "detector_spec.yaml")) as f:
+        values = yaml.safe_load(f)
+    static, dynamic = node_param_names()
+    assert set(values) <= static | dynamic
+    assert values == {"exceeding_ratio": 0.0, "missing_ratio": 0.0, "tolerance_m": 0.0, "free_max_probability": 1.0,
+                      "occupied_min_probability": 0.0, "volume_threshold_m3": 0.001}

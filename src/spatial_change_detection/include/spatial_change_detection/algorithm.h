@@ -18,14 +18,11 @@
 namespace spatial_change_detection
 {
 /// Leaves of one tree overlapping a query box: how many are evidence (known) and how many of
-/// those are occupied; and whether an occupied leaf lies in the ring around the box.
+/// those are occupied.
 struct OverlapCount
 {
   std::size_t known = 0;
   std::size_t occupied = 0;
-  /// countOverlaps with ring_voxels > 0: a leaf the tree classifies occupied overlaps the query
-  /// cell grown by ring_voxels voxels on every side, but not the cell itself.
-  bool occupied_nearby = false;
 };
 
 class DetectionAlgorithm
@@ -37,13 +34,20 @@ public:
   /**
    * For each query cell (on `other`'s grid: same resolution), the leaves of `other` whose boxes
    * overlap it, whatever their sizes (one coarser leaf, or all finer leaves inside), counted as
-   * `rule` classifies them; and, if ring_voxels > 0, OverlapCount::occupied_nearby.
+   * `rule` classifies them.
    */
   virtual std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
-                                                  const EvidenceRule& rule, int ring_voxels) const = 0;
+                                                  const EvidenceRule& rule) const = 0;
+
+  /**
+   * For each query cell: does a leaf of `other` that the tree classifies occupied overlap the
+   * cell grown by ring_voxels (> 0) voxels on every side, but not the cell itself?
+   */
+  virtual std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                           int ring_voxels) const = 0;
 
   /// For each box (any size, not grid-aligned), the leaves of `tree` overlapping it, as `rule`
-  /// classifies them (occupied_nearby unused).
+  /// classifies them.
   virtual std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,
                                                  const EvidenceRule& rule) const = 0;
 

@@ -57,11 +57,11 @@ struct DetectionConfig
   /// A leaf is evidence of free space only if the tree classifies it free and its occupancy
   /// probability is <= this; free leaves above it count as unknown. >= the tree's occupancy
   /// threshold (0.5 by default) = every free leaf (SPEC). [0..1]
-  double free_max_probability = 0.4;
+  double free_max_probability = 0.45;
   /// A leaf is evidence of occupied space only if the tree classifies it occupied and its
   /// occupancy probability is >= this; occupied leaves below it count as unknown (they still
   /// block as possible surfaces in the tolerance test). <= the tree's threshold = SPEC. [0..1]
-  double occupied_min_probability = 0.5;
+  double occupied_min_probability = 0.6;
   /// Clusters with less summed cell volume are dropped [m^3], >= 0.
   double volume_threshold_m3 = 0.001;
   /// Compare only inside this box; none = all space.

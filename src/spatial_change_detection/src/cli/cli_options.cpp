@@ -111,8 +111,8 @@ std::string cliUsage()
 {
   return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
          "              [--semantics robust|spec] [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
-         "              [--volume-threshold 0.001] [--tolerance 0.04] [--free-max-probability 0.4]\n"
-         "              [--occupied-min-probability 0.5] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
+         "              [--volume-threshold 0.001] [--tolerance 0.04] [--free-max-probability 0.45]\n"
+         "              [--occupied-min-probability 0.6] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3; --tolerance in m.\n"
          "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins, ratios 0);\n"

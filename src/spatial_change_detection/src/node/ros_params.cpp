@@ -77,6 +77,9 @@ DetectionConfig toDetectionConfig(const DetectorConfig& dynamic)
   config.exceeding_ratio = dynamic.exceeding_ratio;
   config.missing_ratio = dynamic.missing_ratio;
   config.volume_threshold_m3 = dynamic.volume_threshold_m3;
+  config.tolerance_m = dynamic.tolerance_m;
+  config.free_max_probability = dynamic.free_max_probability;
+  config.occupied_min_probability = dynamic.occupied_min_probability;
   if (!parseAlgorithm(dynamic.algorithm, &config.algorithm))
     config.algorithm = Algorithm::Fast;  // the cfg enum only offers valid names
   if (dynamic.use_searchable_box)

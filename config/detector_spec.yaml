@@ -1,0 +1,8 @@
+# SPEC §3 exactly (the dissertation's semantics with its best ratios, 0 %): load after
+# config/detector.yaml to switch the robust extensions off (launch/detect.launch semantics:=spec).
+exceeding_ratio: 0.0
+missing_ratio: 0.0           # regions mode: then an occupied region is never missing (SPEC's "<")
+tolerance_m: 0.0
+free_max_probability: 1.0
+occupied_min_probability: 0.0
+volume_threshold_m3: 0.001
