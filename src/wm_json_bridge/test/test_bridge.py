@@ -196,3 +196,21 @@ def test_octree_mode_does_not_merge(tmp_path, example_path):
     right = det(EXCEEDING, (0.79, -0.3, 0.45), (0.05, 0.1, 0.08))
     docs, _ = b.process(Cycle(1.0, "world", [left, right], mode="octree"))
     assert len(docs) == 2
+
+
+def test_pieces_of_one_missing_box_give_one_update(tmp_path, example_path):
+    """box_b3 seen past a rack post arrives as two missing clusters (octree mode)."""
+    b = make(tmp_path, example_path)
+    left = det(MISSING, (-0.19, -0.43, 0.97), (0.1, 0.05, 0.1))
+    right = det(MISSING, (0.17, -0.42, 0.97), (0.1, 0.05, 0.1))
+    docs, _ = b.process(Cycle(1.0, "world", [left, right], mode="octree"))
+    assert [d["attribution"]["object_id"] for d in docs] == ["box_b3"]
+    assert docs[0]["volume_m3"] == pytest.approx(left.volume_m3 + right.volume_m3)
+    assert docs[0]["bounds"]["min"][0] == pytest.approx(-0.29)
+    assert docs[0]["bounds"]["max"][0] == pytest.approx(0.27)
+
+
+def test_missing_pieces_of_different_objects_stay_apart(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    docs, _ = b.process(cycle(1, [GONE_B3, det(MISSING, (-0.6, -0.32, 0.5), (0.2, 0.1, 0.1))]))
+    assert sorted(d["attribution"]["object_id"] for d in docs) == ["box_b1", "box_b3"]

@@ -13,7 +13,7 @@ import os
 
 from . import versions
 from .attribution import Attributor, moved_attribution
-from .detections import EXCEEDING, MISSING, Detection, merge_touching
+from .detections import EXCEEDING, MISSING, Detection, merge_groups, merge_touching
 from .journal import Journal
 from .model import WorldModel
 from .tracking import Track, Tracker
@@ -125,6 +125,7 @@ class Bridge:
                 dets.append(det)
         if cycle.mode == "regions" and self.config.merge_exceeding_gap_m > 0:
             dets = merge_touching(dets, self.config.merge_exceeding_gap_m)
+        dets = self._one_missing_per_object(dets, cycle.frame_id)
         matches, unmatched, ending = self.tracker.match(dets)
         base = self.journal.next_seq
         new_ids = {i: base + n for n, i in enumerate(unmatched)}
@@ -140,6 +141,22 @@ class Bridge:
         if self.config.apply_updates:
             docs += self._apply_confirmed(cycle)
         return docs, warnings
+
+    def _one_missing_per_object(self, dets, frame_id):
+        """Merges the missing detections attributed to one modelled object in a cycle.
+
+        Why: a removed box seen past a rack post arrives in pieces (the post hides a strip of its
+        face, and the detector's tolerance keeps the cells next to the post), but the World Model
+        gets one "object X missing", with the pieces' summed volume and joint bounds.
+        """
+
+        def object_of(det):
+            if det.kind != MISSING:
+                return None
+            att = self.attributor.attribute(det, frame_id)
+            return att["object_id"] if att.get("type") == "object_missing" else None
+
+        return merge_groups(dets, object_of)
 
     def _pair_moves(self, dets, unmatched, new_ids, atts):
         """Turns missing/exceeding pairs (new ones, or a new one with a live track) into moves."""

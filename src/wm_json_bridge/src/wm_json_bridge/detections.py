@@ -105,6 +105,19 @@ def _touching_groups(dets, gap_m):
     return list(groups.values())
 
 
+def merge_groups(dets, group_key):
+    """Merges the detections for which ``group_key(d)`` gives the same non-None key into one
+    each (see _merged); the others pass unchanged. Input order is kept."""
+    groups = {}
+    for d in dets:
+        key = group_key(d)
+        if key is not None:
+            groups.setdefault(key, []).append(d)
+    first = {id(g[0]): g for g in groups.values() if len(g) > 1}
+    merged_away = {id(d) for g in first.values() for d in g[1:]}
+    return [_merged(first[id(d)]) if id(d) in first else d for d in dets if id(d) not in merged_away]
+
+
 def _merged(group):
     vol = sum(d.volume_m3 for d in group)
     if vol > 0:
@@ -112,7 +125,7 @@ def _merged(group):
     else:
         center = tuple(sum(d.center[a] for d in group) / len(group) for a in range(3))
     return Detection(
-        kind=EXCEEDING,
+        kind=group[0].kind,
         center=center,
         volume_m3=vol,
         min=tuple(min(d.min[a] for d in group) for a in range(3)),
