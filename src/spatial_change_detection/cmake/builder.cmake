@@ -23,6 +23,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(scd_test_builder_core
     test/builder/test_fast_integrator.cpp
     test/builder/test_builder_inputs.cpp
+    test/builder/test_morton_update.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")

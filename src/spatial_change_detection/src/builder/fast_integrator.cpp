@@ -17,14 +17,9 @@ namespace builder
 {
 namespace
 {
-// 64 Mi one-byte cells: a 8 m cube at 2 cm. Scans spanning more use the (slower) hash map.
+// 64 Mi one-byte cells (x, y extents rounded up to powers of two): e.g. 10 x 10 x 5 m at 2 cm.
+// Scans spanning more use the (slower) hash map.
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
-
-struct Ray
-{
-  octomap::point3d end;
-  octomap::OcTreeKey key_end;
-};
 
 bool finite(const octomap::point3d& p)
 {
@@ -39,21 +34,50 @@ void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeK
     (*hi)[i] = std::max((*hi)[i], k[i]);
   }
 }
+}  // namespace
 
-/** The per-scan work, on either mark store (dense grid or hash map). */
-struct Scan
+/** Per-scan lists, kept between scans so a scan allocates (and page-faults) nothing new. */
+struct ScanBuffers
 {
-  const octomap::OcTree& tree;
-  octomap::point3d origin;
-  octomap::OcTreeKey key_origin;
-  double max_range;  // < 0: unlimited
-  KeyBox crop;
-  bool crop_enabled;
+  struct Ray
+  {
+    octomap::point3d end;
+    octomap::OcTreeKey key_end;
+  };
   std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
   std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
-  std::vector<std::int64_t> touched;          // endpoint marks set while deduplicating
+  std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
+  std::vector<std::vector<std::int64_t>> free;   // per thread: mark indices of newly free voxels
+  std::vector<std::vector<std::uint64_t>> parts;  // per thread: sorted update codes
+  std::vector<std::uint64_t> codes, merged, scratch;
+
+  void clear()
+  {
+    near_keys.clear();
+    far_keys.clear();
+    rays.clear();
+    occupied.clear();
+    touched.clear();
+  }
+};
+
+namespace
+{
+/** The per-scan work, on either mark store (dense grid or hash map). */
+struct Scan
+{
+  using Ray = ScanBuffers::Ray;
+  const octomap::OcTree& tree;
+  octomap::point3d origin;
+  octomap::OcTreeKey key_origin;
+  double max_range;    // < 0: unlimited
+  double carve_stop;   // [m] free carving ends this far before each endpoint
+  KeyBox crop;
+  bool crop_enabled;
+  ScanBuffers& buf;
+  std::size_t endpoint_voxels = 0;  // distinct endpoint voxels (incl. those too close to carve)
 
   Ray cutRay(const octomap::point3d& endpoint) const
   {
@@ -64,16 +88,34 @@ struct Scan
     return r;
   }
 
+  /** The ray to an in-range endpoint voxel's centre, shortened by carve_stop. @return false: nothing to carve. */
+  bool endpointRay(const octomap::point3d& centre, const octomap::OcTreeKey& k, Ray* r) const
+  {
+    if (carve_stop <= 0.)
+    {
+      *r = { centre, k };
+      return true;
+    }
+    const octomap::point3d d = centre - origin;
+    const double length = d.norm();
+    if (length <= carve_stop)
+      return false;
+    r->end = origin + d * float(1. - carve_stop / length);
+    r->key_end = tree.coordToKey(r->end);
+    return true;
+  }
+
   /** Deduplicates endpoints and cut rays; marks occupied voxels. Single-threaded. */
   template <class Marks>
   void dedupe(Marks& marks)
   {
-    for (const octomap::OcTreeKey& k : near_keys)
+    for (const octomap::OcTreeKey& k : buf.near_keys)
     {
       const auto i = marks.index(k);
       if (marks.setBits(i, kMarkEndpointSeen) & kMarkEndpointSeen)
         continue;
-      touched.push_back(i);
+      buf.touched.push_back(i);
+      ++endpoint_voxels;
       // Like insertPointCloud(discretize = true): the ray goes to the voxel centre.
       const octomap::point3d centre = tree.keyToCoord(k);
       if (max_range < 0. || (centre - origin).norm() <= max_range)
@@ -81,31 +123,37 @@ struct Scan
         if (crop.contains(k))
         {
           marks.setBits(i, kMarkOccupied);
-          occupied.push_back(k);
+          buf.occupied.push_back(k);
         }
-        rays.push_back({ centre, k });
+        Ray r;
+        if (endpointRay(centre, k, &r))
+          buf.rays.push_back(r);
       }
       else
-        rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
+        buf.rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
     }
     // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
     std::unordered_set<std::uint64_t> far_seen;
-    for (const octomap::OcTreeKey& k : far_keys)
+    for (const octomap::OcTreeKey& k : buf.far_keys)
       if (far_seen.insert(packKey(k)).second)
-        rays.push_back(cutRay(tree.keyToCoord(k)));
+      {
+        buf.rays.push_back(cutRay(tree.keyToCoord(k)));
+        ++endpoint_voxels;
+      }
   }
 
-  /** Casts rays[first], rays[first + stride], ...; appends newly free voxels (packed keys). */
+  /** Casts rays[first], rays[first + stride], ...; appends the mark indices of newly free voxels. */
   template <class Marks>
-  void cast(Marks& marks, std::size_t first, std::size_t stride, std::vector<std::uint64_t>* free_keys) const
+  void cast(Marks& marks, std::size_t first, std::size_t stride, std::vector<std::int64_t>* free_indices) const
   {
     GridStrides grid;
     marks.strides(grid.strides);
     grid.origin_index = marks.index(key_origin);
-    const auto visit = [&](const octomap::OcTreeKey& k, std::int64_t i) {
+    const auto visit = [&](std::int64_t i) {
       if (marks.markFree(i))
-        free_keys->push_back(packKey(k));
+        free_indices->push_back(i);
     };
+    const std::vector<Ray>& rays = buf.rays;
     for (std::size_t r = first; r < rays.size(); r += stride)
     {
       const Ray& ray = rays[r];
@@ -120,70 +168,70 @@ struct Scan
 
 /** Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks. */
 template <class Marks>
-std::vector<std::vector<std::uint64_t>> castAll(const Scan& scan, Marks& marks, int n)
+void castAll(const Scan& scan, Marks& marks, int n)
 {
-  std::vector<std::vector<std::uint64_t>> free_keys(n);
+  std::vector<std::vector<std::int64_t>>& free = scan.buf.free;
+  free.resize(n);
+  for (auto& f : free)
+    f.clear();
   std::vector<std::thread> threads;
   for (int t = 1; t < n; ++t)
-    threads.emplace_back([&, t] { scan.cast(marks, t, n, &free_keys[t]); });
-  scan.cast(marks, 0, n, &free_keys[0]);
+    threads.emplace_back([&, t] { scan.cast(marks, t, n, &free[t]); });
+  scan.cast(marks, 0, n, &free[0]);
   for (std::thread& t : threads)
     t.join();
-  return free_keys;
 }
 
-/** Turns one thread's free keys (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
+/** Turns one thread's free voxels (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
 template <class Marks>
-void sortedCodes(const std::vector<std::uint64_t>& free_keys, const std::vector<octomap::OcTreeKey>* occupied,
-                 Marks& marks, std::vector<std::uint64_t>* codes)
+void sortedCodes(const std::vector<std::int64_t>& free_indices, const std::vector<octomap::OcTreeKey>* occupied,
+                 Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
 {
   codes->clear();
-  codes->reserve(free_keys.size() + (occupied ? occupied->size() : 0));
-  for (std::uint64_t p : free_keys)
+  codes->reserve(free_indices.size() + (occupied ? occupied->size() : 0));
+  for (std::int64_t i : free_indices)
   {
-    const octomap::OcTreeKey k = unpackKey(p);
-    codes->push_back(updateCode(k, false));
-    marks.clear(marks.index(k));
+    codes->push_back(updateCode(marks.keyOf(i), false));
+    marks.clear(i);
   }
   if (occupied)
     for (const octomap::OcTreeKey& k : *occupied)
       codes->push_back(updateCode(k, true));
-  std::vector<std::uint64_t> scratch;
-  sortCodes(codes, &scratch);
+  sortCodes(codes, scratch);
 }
 
-/** Builds the sorted update codes (per thread, then merged) and leaves the marks all zero again. */
+/** Builds the sorted update codes (per thread, then merged) into buf.codes and leaves the marks all zero again. */
 template <class Marks>
-std::vector<std::uint64_t> collectCodes(Scan& scan, Marks& marks, const std::vector<std::vector<std::uint64_t>>& free,
-                                        bool parallel, IntegrationStats* stats)
+void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* stats)
 {
-  std::vector<std::vector<std::uint64_t>> parts(free.size());
+  ScanBuffers& buf = scan.buf;
+  const std::size_t n = buf.free.size();
+  buf.parts.resize(n);
   std::vector<std::thread> threads;
-  for (std::size_t t = 0; t < free.size(); ++t)
+  std::vector<std::vector<std::uint64_t>> scratch(n > 1 ? n - 1 : 0);
+  for (std::size_t t = 1; t < n; ++t)
   {
-    const auto* occ = t == 0 ? &scan.occupied : nullptr;
-    if (parallel && t > 0)
-      threads.emplace_back([&, t, occ] { sortedCodes(free[t], occ, marks, &parts[t]); });
-    else if (t > 0)
-      sortedCodes(free[t], occ, marks, &parts[t]);
+    if (parallel)
+      threads.emplace_back([&, t] { sortedCodes(buf.free[t], nullptr, marks, &buf.parts[t], &scratch[t - 1]); });
+    else
+      sortedCodes(buf.free[t], nullptr, marks, &buf.parts[t], &buf.scratch);
   }
-  sortedCodes(free[0], &scan.occupied, marks, &parts[0]);
+  sortedCodes(buf.free[0], &buf.occupied, marks, &buf.parts[0], &buf.scratch);
   for (std::thread& t : threads)
     t.join();
-  for (auto i : scan.touched)
+  for (auto i : buf.touched)
     marks.clear(i);
-  stats->free_updates = 0;
-  for (const auto& f : free)
-    stats->free_updates += f.size();
-  stats->occupied_updates = scan.occupied.size();
-  std::vector<std::uint64_t> codes = std::move(parts[0]);
-  for (std::size_t t = 1; t < parts.size(); ++t)
+  buf.codes.swap(buf.parts[0]);
+  for (std::size_t t = 1; t < n; ++t)
   {
-    std::vector<std::uint64_t> merged(codes.size() + parts[t].size());
-    std::merge(codes.begin(), codes.end(), parts[t].begin(), parts[t].end(), merged.begin());
-    codes.swap(merged);
+    buf.merged.resize(buf.codes.size() + buf.parts[t].size());
+    std::merge(buf.codes.begin(), buf.codes.end(), buf.parts[t].begin(), buf.parts[t].end(), buf.merged.begin());
+    buf.codes.swap(buf.merged);
   }
-  return codes;
+  if (n > 1)  // two threads may have marked the same voxel free at the same moment (markFree)
+    buf.codes.erase(std::unique(buf.codes.begin(), buf.codes.end()), buf.codes.end());
+  stats->occupied_updates = buf.occupied.size();
+  stats->free_updates = buf.codes.size() - buf.occupied.size();
 }
 
 using Clock = std::chrono::steady_clock;
@@ -197,22 +245,21 @@ double msSince(Clock::time_point* t)
 }
 
 template <class Marks>
-std::vector<std::uint64_t> runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats,
-                                   Clock::time_point* t)
+void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Clock::time_point* t)
 {
   scan.dedupe(marks);
-  stats->unique_endpoints = scan.rays.size();
+  stats->unique_endpoints = scan.endpoint_voxels;
   stats->prepare_ms += msSince(t);
-  const auto free = castAll(scan, marks, threads);
+  castAll(scan, marks, threads);
   stats->cast_ms = msSince(t);
-  // Clearing marks from several threads is safe: each voxel is in exactly one thread's list.
-  auto codes = collectCodes(scan, marks, free, threads > 1, stats);
+  // Clearing marks from several threads is safe: every thread only writes zeros (relaxed stores).
+  collectCodes(scan, marks, threads > 1, stats);
   stats->sort_ms = msSince(t);
-  return codes;
 }
 }  // namespace
 
-FastIntegrator::FastIntegrator(const IntegratorConfig& config) : config_(config), grid_(new VoxelMarkGrid)
+FastIntegrator::FastIntegrator(const IntegratorConfig& config)
+  : config_(config), grid_(new VoxelMarkGrid), buffers_(new ScanBuffers)
 {
   config_.validate();
 }
@@ -240,7 +287,9 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   if (std::fabs(tree.getResolution() - config_.resolution_m) > 1e-9)
     throw std::invalid_argument("FastIntegrator: tree resolution " + std::to_string(tree.getResolution()) +
                                 " m differs from the configured " + std::to_string(config_.resolution_m) + " m");
-  Scan scan{ tree, origin, {}, config_.sensor_model.max_range_m, {}, bool(config_.crop), {}, {}, {}, {}, {} };
+  buffers_->clear();
+  Scan scan{ tree,  origin, {}, config_.sensor_model.max_range_m, config_.carve_stop_before_endpoint_m, {},
+             bool(config_.crop), *buffers_ };
   if (!finite(origin) || !tree.coordToKeyChecked(origin, scan.key_origin))
     throw std::invalid_argument("FastIntegrator: sensor origin is not finite or outside the tree's range");
 
@@ -256,7 +305,7 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
   octomap::OcTreeKey lo = scan.key_origin, hi = scan.key_origin;
-  scan.near_keys.reserve(points_world.size());
+  scan.buf.near_keys.reserve(points_world.size());
   for (const octomap::point3d& p : points_world)
   {
     octomap::OcTreeKey k;
@@ -270,19 +319,18 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
       near = near && std::labs(long(k[i]) - long(scan.key_origin[i])) <= reach;
     if (near)
     {
-      scan.near_keys.push_back(k);
+      scan.buf.near_keys.push_back(k);
       grow(&lo, &hi, k);
     }
     else
     {
       // Only the cut end (within max_range) needs to be inside the grid.
-      scan.far_keys.push_back(k);
+      scan.buf.far_keys.push_back(k);
       grow(&lo, &hi, scan.cutRay(tree.keyToCoord(k)).key_end);
     }
   }
 
   stats.prepare_ms = msSince(&t);
-  std::vector<std::uint64_t> codes;
   for (unsigned i = 0; i < 3; ++i)
   {
     // One voxel of margin: traversals may overshoot their end voxel by one at floating-point ties.
@@ -290,13 +338,13 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     hi[i] = hi[i] < 0xffff ? hi[i] + 1 : 0xffff;
   }
   if (grid_->reset(lo, hi, kMaxGridCells))
-    codes = runScan(scan, *grid_, config_.num_threads, &stats, &t);
+    runScan(scan, *grid_, config_.num_threads, &stats, &t);
   else
   {
     VoxelMarkMap map;  // not thread-safe: one thread
-    codes = runScan(scan, map, 1, &stats, &t);
+    runScan(scan, map, 1, &stats, &t);
   }
-  applySortedUpdates(tree, codes);
+  applySortedUpdates(tree, buffers_->codes);
   stats.update_ms = msSince(&t);
   return stats;
 }

@@ -53,6 +53,8 @@ void IntegratorConfig::validate() const
   require(std::isfinite(s.max_range_m) && s.max_range_m != 0.,
           "sensor_model/max_range must be finite and != 0 [m] (< 0 means unlimited)");
   require(num_threads >= 1 && num_threads <= 16, "num_threads must be in 1..16");
+  require(std::isfinite(carve_stop_before_endpoint_m) && carve_stop_before_endpoint_m >= 0.,
+          "carve_stop_before_endpoint_m must be finite and >= 0 [m]");
   if (crop)
     crop->validate();
 }
@@ -63,7 +65,7 @@ std::string IntegratorConfig::toString() const
   out << "resolution " << resolution_m << " m, hit " << sensor_model.prob_hit << ", miss " << sensor_model.prob_miss
       << ", clamp [" << sensor_model.clamp_min << ", " << sensor_model.clamp_max << "], max_range "
       << (sensor_model.max_range_m < 0 ? std::string("unlimited") : std::to_string(sensor_model.max_range_m) + " m")
-      << ", threads " << num_threads << ", crop ";
+      << ", threads " << num_threads << ", carve stop " << carve_stop_before_endpoint_m << " m, crop ";
   if (crop)
     out << "[" << crop->min.x() << ", " << crop->min.y() << ", " << crop->min.z() << "] .. [" << crop->max.x() << ", "
         << crop->max.y() << ", " << crop->max.z() << "] m";

@@ -1,5 +1,6 @@
 #include "morton_update.h"
 
+#include <algorithm>
 #include <array>
 
 namespace spatial_change_detection
@@ -39,16 +40,21 @@ public:
   {
   }
 
-  void run(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b, const std::uint64_t* e)
+  /** @return true if the subtree changed (false: every update was a no-op at a clamping bound). */
+  bool run(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b, const std::uint64_t* e)
   {
     if (depth == kTreeDepth)
     {
-      tree_.updateNodeLogOdds(node, (*b & 1) ? hit_ : miss_);
-      return;
+      const bool hit = (*b & 1) != 0;
+      if (!created && isSaturated(node->getLogOdds(), b, e))
+        return false;  // updateNode's early abort: a leaf at the bound in the update's direction
+      tree_.updateNodeLogOdds(node, hit ? hit_ : miss_);
+      return true;
     }
     if (!tree_.nodeHasChildren(node) && !created && isSaturated(node->getLogOdds(), b, e))
-      return;  // a pruned leaf that these updates cannot change (updateNode's early abort)
+      return false;  // a pruned leaf that these updates cannot change (updateNode's early abort)
     const unsigned shift = 3 * (kTreeDepth - 1 - depth) + 1;
+    bool changed = false;
     for (const std::uint64_t* p = b; p != e;)
     {
       const unsigned child = unsigned(*p >> shift) & 7u;
@@ -67,12 +73,15 @@ public:
           tree_.createNodeChild(node, child);
           child_created = true;
         }
+        changed = true;
       }
-      run(tree_.getNodeChild(node, child), depth + 1, child_created, p, q);
+      changed |= run(tree_.getNodeChild(node, child), depth + 1, child_created, p, q);
       p = q;
     }
-    if (!tree_.pruneNode(node))
+    // Sequential updateNode calls that all abort early never re-evaluate the ancestors either.
+    if (changed && !tree_.pruneNode(node))
       node->updateOccupancyChildren();
+    return changed;
   }
 
 private:
@@ -108,37 +117,79 @@ octomap::OcTreeKey keyOfCode(std::uint64_t code)
   return octomap::OcTreeKey(k[0], k[1], k[2]);
 }
 
-void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
+namespace
 {
-  // 4 passes of 13 bits cover the 49 used bits; all histograms come from one read, and passes
-  // whose digit is the same for every code (high key bits of a small scan) are skipped.
-  constexpr unsigned kBits = 13, kBuckets = 1u << kBits, kPasses = 4;
-  std::vector<std::size_t> count(std::size_t(kPasses) * kBuckets, 0);
-  for (std::uint64_t c : *codes)
-    for (unsigned pass = 0; pass < kPasses; ++pass)
-      ++count[pass * kBuckets + ((c >> (pass * kBits)) & (kBuckets - 1))];
-  scratch->resize(codes->size());
-  std::vector<std::uint64_t>* src = codes;
-  std::vector<std::uint64_t>* dst = scratch;
-  for (unsigned pass = 0; pass < kPasses; ++pass)
+constexpr unsigned kDigitBits = 13, kBuckets = 1u << kDigitBits;
+
+/** LSD radix sort of [b, e) on the digits that overlap varying (bits that differ between codes). */
+void radixSort(std::uint64_t* b, std::uint64_t* e, std::uint64_t varying, std::vector<std::uint64_t>* scratch,
+               std::vector<std::size_t>* count)
+{
+  const std::size_t n = std::size_t(e - b);
+  unsigned passes[5], num_passes = 0;
+  for (unsigned pass = 0; pass * kDigitBits < 64; ++pass)
+    if ((varying >> (pass * kDigitBits)) & (kBuckets - 1))
+      passes[num_passes++] = pass;
+  if (num_passes == 0)
+    return;
+  count->assign(std::size_t(num_passes) * kBuckets, 0);
+  std::size_t* hist = count->data();
+  for (const std::uint64_t* p = b; p != e; ++p)
+    for (unsigned j = 0; j < num_passes; ++j)
+      ++hist[j * kBuckets + ((*p >> (passes[j] * kDigitBits)) & (kBuckets - 1))];
+  if (scratch->size() < n)
+    scratch->resize(n);
+  std::uint64_t* src = b;
+  std::uint64_t* dst = scratch->data();
+  for (unsigned j = 0; j < num_passes; ++j)
   {
-    std::size_t* hist = &count[pass * kBuckets];
-    const unsigned shift = pass * kBits;
-    if (!src->empty() && hist[((*src)[0] >> shift) & (kBuckets - 1)] == src->size())
-      continue;  // one digit value only: this pass would not reorder anything
+    std::size_t* h = hist + j * kBuckets;
     std::size_t sum = 0;
     for (unsigned d = 0; d < kBuckets; ++d)
     {
-      const std::size_t n = hist[d];
-      hist[d] = sum;
-      sum += n;
+      const std::size_t c = h[d];
+      h[d] = sum;
+      sum += c;
     }
-    for (std::uint64_t c : *src)
-      (*dst)[hist[(c >> shift) & (kBuckets - 1)]++] = c;
+    const unsigned shift = passes[j] * kDigitBits;
+    for (const std::uint64_t* p = src; p != src + n; ++p)
+      dst[h[(*p >> shift) & (kBuckets - 1)]++] = *p;
     std::swap(src, dst);
   }
-  if (src != codes)  // the result ended in scratch
-    codes->swap(*scratch);
+  if (src != b)  // the result ended in scratch
+    std::copy(src, src + n, b);
+}
+
+/**
+ * Sorts [b, e): while the codes differ in bits above two radix digits, splits them on their
+ * highest differing bit first (one in-place pass). A scan's keys span a few hundred voxels per
+ * axis, but straddling a key-space half (x, y or z crossing 0 m) makes every Morton bit above
+ * them differ too; after the split each half needs two radix passes instead of four.
+ */
+void splitSort(std::uint64_t* b, std::uint64_t* e, unsigned splits_left, std::vector<std::uint64_t>* scratch,
+               std::vector<std::size_t>* count)
+{
+  if (e - b < 2)
+    return;
+  std::uint64_t varying = 0;
+  for (const std::uint64_t* p = b + 1; p != e; ++p)
+    varying |= *p ^ *b;
+  if (splits_left == 0 || (varying >> (2 * kDigitBits)) == 0)
+  {
+    radixSort(b, e, varying, scratch, count);
+    return;
+  }
+  const std::uint64_t bit = std::uint64_t(1) << (63 - __builtin_clzll(varying));
+  std::uint64_t* mid = std::partition(b, e, [bit](std::uint64_t c) { return (c & bit) == 0; });
+  splitSort(b, mid, splits_left - 1, scratch, count);
+  splitSort(mid, e, splits_left - 1, scratch, count);
+}
+}  // namespace
+
+void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
+{
+  thread_local std::vector<std::size_t> count;  // histograms, kept to avoid a 200 kB allocation per call
+  splitSort(codes->data(), codes->data() + codes->size(), 3, scratch, &count);
 }
 
 void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes)

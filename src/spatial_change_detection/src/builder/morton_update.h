@@ -24,14 +24,16 @@ std::uint64_t updateCode(const octomap::OcTreeKey& key, bool occupied);
 /** Inverse of updateCode's key part. */
 octomap::OcTreeKey keyOfCode(std::uint64_t code);
 
-/** Sorts codes ascending (LSD radix sort; codes use 49 bits). */
+/** Sorts codes ascending (splits on high differing bits, then LSD radix sort on the rest). */
 void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch);
 
 /**
  * Applies each update (at most one per key) as OcTree::updateNode(key, hit/miss, lazy_eval=false)
  * would, in one descent: each inner node is visited, expanded, pruned and re-evaluated once per
- * batch instead of once per key. Leaves already clamped in the update's direction are skipped,
- * as in updateNode's early abort. The resulting tree equals the sequential one.
+ * batch instead of once per key. Leaves (and pruned inner nodes) already clamped in the update's
+ * direction are skipped, as in updateNode's early abort, and a subtree in which every update was
+ * skipped is not re-evaluated or pruned either (the sequential calls would not touch it). The
+ * resulting tree equals the sequential one.
  * @param codes sorted ascending, unique keys
  */
 void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes);

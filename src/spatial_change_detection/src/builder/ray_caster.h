@@ -89,7 +89,53 @@ struct GridStrides
 };
 
 /**
- * Calls visit(key, index) for each voxel OcTree::computeRayKeys(origin, end) would return that
+ * The steps of castRay without a box: index only (no key, no per-step box test), the three
+ * t_max in registers. Same comparisons in the same order as liboctomap's loop, so the same voxels.
+ * @param t_max on entry the current voxel's exit distances; its smallest is <= length
+ */
+template <class Visit>
+inline void traverseUncropped(const double t_max[3], const double t_delta[3], const std::int64_t index_step[3],
+                              std::int64_t index, std::int64_t end_index, double length, Visit& visit)
+{
+  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const double dx = t_delta[0], dy = t_delta[1], dz = t_delta[2];
+  const std::int64_t sx = index_step[0], sy = index_step[1], sz = index_step[2];
+  while (true)
+  {
+    // argMin's tie order: x only if strictly smallest, then y, else z.
+    if (tx < ty)
+    {
+      if (tx < tz)
+      {
+        index += sx;
+        tx += dx;
+      }
+      else
+      {
+        index += sz;
+        tz += dz;
+      }
+    }
+    else if (ty < tz)
+    {
+      index += sy;
+      ty += dy;
+    }
+    else
+    {
+      index += sz;
+      tz += dz;
+    }
+    if (index == end_index)
+      return;
+    if (std::min(std::min(tx, ty), tz) > length)
+      return;  // liboctomap's test: the new voxel ends beyond the end point
+    visit(index);
+  }
+}
+
+/**
+ * Calls visit(index) for each voxel OcTree::computeRayKeys(origin, end) would return that
  * lies in box: the origin's voxel and every voxel the segment crosses, without the end voxel. The
  * part of the ray before the box is skipped in O(1) (same voxels up to floating-point ties at
  * voxel corners); traversal stops when the ray leaves the box. kCheckBox = false skips the
@@ -150,10 +196,17 @@ inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
   if (jumped && (key == key_end || std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length))
     return;
   if (!kCheckBox || box.contains(key))
-    visit(key, index);
+    visit(index);
 
   // dim: the axis of the current voxel's exit; carried over so each step computes it once.
   unsigned dim = argMin(t_max);
+  if (!kCheckBox)
+  {
+    // Uncropped, t_exit == length, so after this first test the loop only needs liboctomap's own.
+    if (t_max[dim] <= t_exit)
+      traverseUncropped(t_max, t_delta, index_step, index, grid.end_index, length, visit);
+    return;
+  }
   while (true)
   {
     if (t_max[dim] > t_exit)
@@ -166,8 +219,8 @@ inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin,
     dim = argMin(t_max);
     if (t_max[dim] > length)
       return;  // liboctomap's test: the new voxel ends beyond the end point
-    if (!kCheckBox || box.contains(key))
-      visit(key, index);
+    if (box.contains(key))
+      visit(index);
   }
 }
 

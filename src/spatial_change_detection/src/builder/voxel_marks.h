@@ -5,9 +5,10 @@
 #ifndef SPATIAL_CHANGE_DETECTION_BUILDER_VOXEL_MARKS_H
 #define SPATIAL_CHANGE_DETECTION_BUILDER_VOXEL_MARKS_H
 
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <unordered_map>
 
@@ -36,73 +37,107 @@ inline octomap::OcTreeKey unpackKey(std::uint64_t p)
   return octomap::OcTreeKey(p & 0xffff, (p >> 16) & 0xffff, (p >> 32) & 0xffff);
 }
 
+/** Smallest b with 2^b >= n. */
+inline unsigned ceilLog2(std::size_t n)
+{
+  unsigned b = 0;
+  while ((std::size_t(1) << b) < n)
+    ++b;
+  return b;
+}
+
 /**
  * Dense flags over a key box: one byte per voxel, kept zeroed between scans (the caller clears the
- * cells it touched), so a scan costs what it touches, not the box volume. Marking free cells is
- * safe from several threads. The caller makes the box one voxel larger than the scan's keys, so
- * ray traversals (which can overshoot the end voxel by one at floating-point ties) stay inside.
+ * cells it touched), so a scan costs what it touches, not the box volume. The x and y extents are
+ * rounded up to powers of two so an index turns back into its key with shifts (the traversal
+ * steps indices only). The memory comes from calloc: pages are zeroed lazily by the OS, so a big
+ * box costs only the pages rays reach. Marking free cells is safe from several threads (see
+ * markFree). The
+ * caller makes the box one voxel larger than the scan's keys, so ray traversals (which can
+ * overshoot the end voxel by one at floating-point ties) stay inside.
  */
 class VoxelMarkGrid
 {
 public:
+  VoxelMarkGrid() = default;
+  VoxelMarkGrid(const VoxelMarkGrid&) = delete;
+  VoxelMarkGrid& operator=(const VoxelMarkGrid&) = delete;
+  ~VoxelMarkGrid() { std::free(cells_); }
+
   /** Covers keys lo..hi (inclusive). @return false (grid unusable) if that exceeds max_cells. */
   bool reset(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi, std::size_t max_cells)
   {
     lo_ = lo;
-    ex_ = std::size_t(hi[0]) - lo[0] + 1;
-    ey_ = std::size_t(hi[1]) - lo[1] + 1;
+    bx_ = ceilLog2(std::size_t(hi[0]) - lo[0] + 1);
+    by_ = ceilLog2(std::size_t(hi[1]) - lo[1] + 1);
     ez_ = std::size_t(hi[2]) - lo[2] + 1;
-    const std::size_t cells = ex_ * ey_ * ez_;
+    const std::size_t cells = (std::size_t(1) << (bx_ + by_)) * ez_;
     if (cells > max_cells)
       return false;
     if (cells > capacity_)
     {
-      cells_.reset(new std::atomic<std::uint8_t>[cells]);
-      for (std::size_t i = 0; i < cells; ++i)
-        cells_[i].store(0, std::memory_order_relaxed);
+      std::free(cells_);
+      cells_ = static_cast<std::uint8_t*>(std::calloc(cells, 1));
+      if (!cells_)
+        throw std::bad_alloc();
       capacity_ = cells;
     }
     return true;
   }
   bool contains(const octomap::OcTreeKey& k) const
   {
-    return k[0] >= lo_[0] && k[1] >= lo_[1] && k[2] >= lo_[2] && std::size_t(k[0] - lo_[0]) < ex_ &&
-           std::size_t(k[1] - lo_[1]) < ey_ && std::size_t(k[2] - lo_[2]) < ez_;
+    return k[0] >= lo_[0] && k[1] >= lo_[1] && k[2] >= lo_[2] && (std::size_t(k[0] - lo_[0]) >> bx_) == 0 &&
+           (std::size_t(k[1] - lo_[1]) >> by_) == 0 && std::size_t(k[2] - lo_[2]) < ez_;
   }
   std::int64_t index(const octomap::OcTreeKey& k) const
   {
-    return std::int64_t(std::size_t(k[0] - lo_[0]) + ex_ * (std::size_t(k[1] - lo_[1]) + ey_ * std::size_t(k[2] - lo_[2])));
+    return std::int64_t(std::size_t(k[0] - lo_[0]) | (std::size_t(k[1] - lo_[1]) << bx_) |
+                        (std::size_t(k[2] - lo_[2]) << (bx_ + by_)));
+  }
+  /** Inverse of index(). */
+  octomap::OcTreeKey keyOf(std::int64_t i) const
+  {
+    const std::size_t u = std::size_t(i);
+    return octomap::OcTreeKey(octomap::key_type(lo_[0] + (u & ((std::size_t(1) << bx_) - 1))),
+                              octomap::key_type(lo_[1] + ((u >> bx_) & ((std::size_t(1) << by_) - 1))),
+                              octomap::key_type(lo_[2] + (u >> (bx_ + by_))));
   }
   /** Index steps per key step on x, y, z. */
   void strides(std::int64_t out[3]) const
   {
     out[0] = 1;
-    out[1] = std::int64_t(ex_);
-    out[2] = std::int64_t(ex_ * ey_);
+    out[1] = std::int64_t(1) << bx_;
+    out[2] = std::int64_t(1) << (bx_ + by_);
   }
   /** @return the flags before setting bits. Single-threaded use only (no read-modify-write). */
   std::uint8_t setBits(std::int64_t i, std::uint8_t bits)
   {
-    const std::uint8_t before = cells_[i].load(std::memory_order_relaxed);
-    if ((before & bits) != bits)
-      cells_[i].store(before | bits, std::memory_order_relaxed);
+    const std::uint8_t before = cells_[i];
+    cells_[i] = std::uint8_t(before | bits);
     return before;
   }
-  /** @return true if this call marked the voxel free (it was neither free nor occupied). */
+  /**
+   * @return true if this call marked the voxel free (it was neither free nor occupied). From
+   * several threads, two can both return true for the same voxel (relaxed load and store, no
+   * read-modify-write: a locked instruction per new voxel cost ~10 % of the casting time); the
+   * caller removes such duplicates. The other bits are not written while casting, so none is lost.
+   */
   bool markFree(std::int64_t i)
   {
-    // The plain load first keeps the common "already marked" case free of atomic writes.
-    if (cells_[i].load(std::memory_order_relaxed) & (kMarkFree | kMarkOccupied))
+    const std::uint8_t before = __atomic_load_n(&cells_[i], __ATOMIC_RELAXED);
+    if (before & (kMarkFree | kMarkOccupied))
       return false;
-    return !(cells_[i].fetch_or(kMarkFree, std::memory_order_relaxed) & (kMarkFree | kMarkOccupied));
+    __atomic_store_n(&cells_[i], std::uint8_t(before | kMarkFree), __ATOMIC_RELAXED);
+    return true;
   }
-  void clear(std::int64_t i) { cells_[i].store(0, std::memory_order_relaxed); }
+  void clear(std::int64_t i) { __atomic_store_n(&cells_[i], std::uint8_t(0), __ATOMIC_RELAXED); }
 
 private:
-  std::unique_ptr<std::atomic<std::uint8_t>[]> cells_;
+  std::uint8_t* cells_ = nullptr;  // calloc'ed; accessed with relaxed atomics while casting
   std::size_t capacity_ = 0;
   octomap::OcTreeKey lo_;
-  std::size_t ex_ = 0, ey_ = 0, ez_ = 0;
+  unsigned bx_ = 0, by_ = 0;
+  std::size_t ez_ = 0;
 };
 
 /** The same interface on a hash map, for scans whose bounding box is too big for the grid. */
@@ -134,6 +169,7 @@ public:
     return true;
   }
   void clear(std::int64_t i) { marks_.erase(i); }
+  octomap::OcTreeKey keyOf(std::int64_t i) const { return unpackKey(std::uint64_t(i)); }
 
 private:
   std::unordered_map<std::int64_t, std::uint8_t> marks_;

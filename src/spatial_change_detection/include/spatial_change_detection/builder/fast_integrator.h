@@ -41,7 +41,7 @@ struct IntegrationStats
 {
   std::size_t input_points = 0;     ///< points given
   std::size_t skipped_points = 0;   ///< non-finite or outside the tree's coordinate range
-  std::size_t unique_endpoints = 0; ///< distinct endpoint voxels (rays actually cast)
+  std::size_t unique_endpoints = 0; ///< distinct endpoint voxels (one ray each, unless closer than the carve stop)
   std::size_t occupied_updates = 0; ///< voxels updated as hit
   std::size_t free_updates = 0;     ///< voxels updated as miss
   double prepare_ms = 0.;           ///< time spent discretising and deduplicating endpoints [ms]
@@ -51,6 +51,7 @@ struct IntegrationStats
 };
 
 class VoxelMarkGrid;
+struct ScanBuffers;
 
 /** Integrates point clouds into an OcTree. Not thread-safe; one instance per tree. */
 class FastIntegrator
@@ -81,7 +82,8 @@ public:
 
 private:
   IntegratorConfig config_;
-  std::unique_ptr<VoxelMarkGrid> grid_;  // reused between scans to avoid reallocating
+  std::unique_ptr<VoxelMarkGrid> grid_;   // reused between scans to avoid reallocating
+  std::unique_ptr<ScanBuffers> buffers_;  // likewise: key lists, free lists, update codes
 };
 
 }  // namespace builder

@@ -45,6 +45,14 @@ struct IntegratorConfig
   SensorModelConfig sensor_model;       ///< hit/miss/clamping/max range
   std::optional<AxisBox> crop;          ///< only voxels inside are updated (the searchable space)
   int num_threads = 2;                  ///< ray-casting threads, 1..16
+  /**
+   * [m] >= 0. Free-space carving of each ray ends this far before its endpoint (the endpoint
+   * voxel's centre): the ray is cast to the point carve_stop_before_endpoint_m short of it, and
+   * that point's voxel and everything beyond stay untouched by this ray. Keeps rays that end just
+   * behind a surface (noise, grazing rays, dropouts on thin parts) from carving the surface's own
+   * neighbourhood. 0 = liboctomap's insertPointCloud. Rays cut at max_range are not shortened.
+   */
+  double carve_stop_before_endpoint_m = 0.;
 
   /** @throws std::invalid_argument naming the first bad field and why. */
   void validate() const;

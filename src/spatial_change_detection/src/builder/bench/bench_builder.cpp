@@ -1,6 +1,8 @@
 // Per-frame integration time of FastIntegrator vs liboctomap's insertPointCloud on the same
 // synthetic rack frames, at 640x480 / 320x240 and 2 cm / 5 cm. Writes a Markdown table.
 // Usage: bench_builder [--frames N] [--plain-frames M] [--out FILE]
+//        bench_builder --profile WxH --resolution R [--frames N] [--threads T]
+//          ours only on one case, with per-stage medians (for perf / callgrind runs)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +27,9 @@ struct Options
 {
   int frames = 30, plain_frames = 5;
   std::string out;
+  int profile_w = 0, profile_h = 0;  // > 0: profile mode
+  double resolution = 0.02;
+  int threads = 1;
 };
 
 Options parse(int argc, char** argv)
@@ -38,6 +43,12 @@ Options parse(int argc, char** argv)
       o.plain_frames = std::max(1, std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--out"))
       o.out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--profile"))
+      std::sscanf(argv[i + 1], "%dx%d", &o.profile_w, &o.profile_h);
+    else if (!std::strcmp(argv[i], "--resolution"))
+      o.resolution = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads"))
+      o.threads = std::max(1, std::atoi(argv[i + 1]));
   }
   return o;
 }
@@ -121,9 +132,41 @@ std::string table(const std::vector<Row>& rows, const Options& o)
 }
 }  // namespace
 
+/** Ours only, one case: total and per-stage medians, and the work counts of the last frame. */
+int profile(const Options& o)
+{
+  std::vector<bench::Frame> frames;
+  for (int i = 0; i < o.frames; ++i)
+    frames.push_back(bench::renderRackFrame(o.profile_w, o.profile_h, i, o.frames));
+  sb::IntegratorConfig c;
+  c.resolution_m = o.resolution;
+  c.num_threads = o.threads;
+  sb::FastIntegrator integrator(c);
+  auto tree = integrator.makeTree();
+  std::vector<double> total, prep, cast, sort, update;
+  sb::IntegrationStats s;
+  for (const bench::Frame& f : frames)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    s = integrator.integrate(f.points, f.origin, *tree);
+    total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    prep.push_back(s.prepare_ms);
+    cast.push_back(s.cast_ms);
+    sort.push_back(s.sort_ms);
+    update.push_back(s.update_ms);
+  }
+  std::printf("%dx%d @ %.3f m, %d thread(s), %d frames: total %.1f ms (prepare %.1f, cast %.1f, sort %.1f, "
+              "update %.1f); last frame: %zu rays, %zu free, %zu occupied updates; tree %zu nodes\n",
+              o.profile_w, o.profile_h, o.resolution, o.threads, o.frames, median(total), median(prep), median(cast),
+              median(sort), median(update), s.unique_endpoints, s.free_updates, s.occupied_updates, tree->size());
+  return 0;
+}
+
 int main(int argc, char** argv)
 {
   const Options o = parse(argc, argv);
+  if (o.profile_w > 0)
+    return profile(o);
   std::vector<Row> rows;
   for (auto wh : { std::make_pair(640, 480), std::make_pair(320, 240) })
   {
