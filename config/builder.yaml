@@ -23,6 +23,11 @@ searchable_space:
 # --- integration ---------------------------------------------------------------------------------
 num_threads: 2                # ray-casting threads, 1..16
 tf_queue_size: 5              # clouds waiting for their transform; older ones are dropped (and counted)
+# [m] >= 0: free-space carving of each ray ends this far before its endpoint, so rays ending just
+# behind a surface do not carve its noisy neighbourhood. 0 = octomap_server/liboctomap behaviour.
+# Measured on two recordings of one rack (bench/builder/carve_stop.sh, doc/octree_builder.md):
+# 0.04 m at 2 cm cut occupied-in-one/free-in-the-other voxels by 44 % (sensor noise only).
+carve_stop_before_endpoint_m: 0.04
 
 # --- output ----------------------------------------------------------------------------------------
 publish_rate_hz: 1.0          # [Hz] octomap_binary / octomap_full (latched) rate; <= 0: after every cloud

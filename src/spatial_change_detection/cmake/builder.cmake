@@ -33,6 +33,9 @@ endif()
 # Benchmark (bench/run_builder.sh): synthetic rack frames, ours vs liboctomap's insertPointCloud.
 add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/synthetic_rack.cpp)
 target_link_libraries(bench_builder scd_builder)
+# Occupied-vs-free disagreement of two octrees of one scene (bench/builder/carve_stop.sh).
+add_executable(octree_flips src/builder/bench/octree_flips.cpp)
+target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
 
 # ROS glue: PointCloud2 conversion and the node class (topics, tf filter, services).
 add_library(scd_builder_ros
@@ -54,7 +57,7 @@ target_link_libraries(build_octree scd_builder_ros)
 add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
 target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS bench_builder build_octree octree_builder_node octree_truth_iou scd_builder_ros
+install(TARGETS bench_builder octree_flips build_octree octree_builder_node octree_truth_iou scd_builder_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -23,6 +23,8 @@ const char* kUsage =
     "  --searchable S.yaml searchable-space box: only voxels inside are built\n"
     "  --config B.yaml     builder parameters (config/builder.yaml layout: sensor_model/*, ...)\n"
     "  --max-range M       cut rays at M metres (default unlimited)\n"
+    "  --carve-stop M      end free-space carving M metres before each endpoint (default 0.04;\n"
+    "                      0 = liboctomap; param carve_stop_before_endpoint_m)\n"
     "  --frame-id F        map frame (default world)\n"
     "  --depth-topic T     depth image topic (default /camera/depth_registered/image_raw)\n"
     "  --info-topic T      its camera_info (default /camera/depth_registered/camera_info)\n"
@@ -33,7 +35,7 @@ const char* kUsage =
 struct Args
 {
   sb::BagSourceOptions source;
-  std::string out, config, searchable, resolution, max_range, threads;
+  std::string out, config, searchable, resolution, max_range, threads, carve_stop;
 };
 
 Args parseArgs(int argc, char** argv)
@@ -54,6 +56,7 @@ Args parseArgs(int argc, char** argv)
     else if (key == "--resolution") a.resolution = v;
     else if (key == "--max-range") a.max_range = v;
     else if (key == "--threads") a.threads = v;
+    else if (key == "--carve-stop") a.carve_stop = v;
     else if (key == "--frame-id") a.source.frame_id = v;
     else if (key == "--depth-topic") a.source.depth_topic = v;
     else if (key == "--info-topic") a.source.info_topic = v;
@@ -68,7 +71,7 @@ Args parseArgs(int argc, char** argv)
 
 sb::IntegratorConfig makeConfig(const Args& a)
 {
-  sb::IntegratorConfig c;
+  sb::IntegratorConfig c = sb::BuilderNodeConfig().integrator;  // the node's defaults
   if (!a.config.empty())
   {
     sb::YamlParamSource params(a.config);
@@ -80,6 +83,8 @@ sb::IntegratorConfig makeConfig(const Args& a)
     c.sensor_model.max_range_m = std::stod(a.max_range);
   if (!a.threads.empty())
     c.num_threads = std::stoi(a.threads);
+  if (!a.carve_stop.empty())
+    c.carve_stop_before_endpoint_m = std::stod(a.carve_stop);
   if (!a.searchable.empty())
   {
     const sb::SearchableSpace s = sb::loadSearchableSpace(a.searchable);

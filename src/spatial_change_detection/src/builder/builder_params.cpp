@@ -62,6 +62,8 @@ BuilderNodeConfig readBuilderNodeConfig(ParamSource& src)
   c.integrator.resolution_m = src.getDouble("resolution", c.integrator.resolution_m);
   readSensorModel(src, &c.integrator.sensor_model);
   c.integrator.num_threads = src.getInt("num_threads", c.integrator.num_threads);
+  c.integrator.carve_stop_before_endpoint_m =
+      src.getDouble("carve_stop_before_endpoint_m", c.integrator.carve_stop_before_endpoint_m);
   c.searchable_space_file = src.getString("searchable_space_file", c.searchable_space_file);
   c.integrator.crop = readCropParams(src);
   c.publish_rate_hz = src.getDouble("publish_rate_hz", c.publish_rate_hz);

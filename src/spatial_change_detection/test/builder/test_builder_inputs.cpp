@@ -90,6 +90,7 @@ TEST(BuilderParams, ConfigFileListsExactlyTheParametersTheNodeReads)
   EXPECT_EQ(c.frame_id, defaults.frame_id);
   EXPECT_DOUBLE_EQ(c.integrator.resolution_m, defaults.integrator.resolution_m);
   EXPECT_DOUBLE_EQ(c.integrator.sensor_model.prob_hit, defaults.integrator.sensor_model.prob_hit);
+  EXPECT_DOUBLE_EQ(c.integrator.carve_stop_before_endpoint_m, sb::kDefaultCarveStopM);
   EXPECT_FALSE(c.integrator.crop.has_value());
 }
 

@@ -287,3 +287,33 @@ TEST(FastIntegrator, EmptyCloudLeavesTheTreeEmpty)
   integrator.integrate(octomap::Pointcloud(), octomap::point3d(0, 0, 0), *tree);
   EXPECT_EQ(tree->size(), 0u);
 }
+
+TEST(FastIntegrator, CarveStopLeavesTheVoxelsJustBeforeEachEndpointUntouched)
+{
+  IntegratorConfig c = config(0.02, 1);
+  c.carve_stop_before_endpoint_m = 0.1;
+  FastIntegrator plain(config(0.02, 1)), stopped(c);
+  auto a = plain.makeTree(), b = stopped.makeTree();
+  const octomap::Pointcloud pc = wall(1.5f, 0.2f, 0.005f);
+  plain.integrate(pc, octomap::point3d(0, 0, 0), *a);
+  const IntegrationStats s = stopped.integrate(pc, octomap::point3d(0, 0, 0), *b);
+  EXPECT_TRUE(occupiedAt(*b, 1.5, 0.0, 0.0)) << "endpoints are still occupied";
+  EXPECT_EQ(s.occupied_updates, plain.integrate(pc, octomap::point3d(0, 0, 0), *plain.makeTree()).occupied_updates);
+  EXPECT_TRUE(freeAt(*a, 1.45, 0.0, 0.0));
+  EXPECT_EQ(nodeAt(*b, 1.45, 0.0, 0.0), nullptr) << "within the carve stop: not carved";
+  EXPECT_EQ(nodeAt(*b, 1.41, 0.01, 0.01), nullptr) << "within the carve stop: not carved";
+  EXPECT_TRUE(freeAt(*b, 1.35, 0.0, 0.0)) << "beyond the carve stop: carved as before";
+  EXPECT_TRUE(freeAt(*b, 0.5, 0.0, 0.0));
+  // Stopping a ray early is exactly liboctomap's ray cast to the shortened endpoint.
+  for (auto it = b->begin_leafs(); it != b->end_leafs(); ++it)
+    if (!b->isNodeOccupied(*it))
+      ASSERT_LT(it.getCoordinate().x(), 1.5 - 0.1 + 0.02) << "a voxel inside the carve stop was carved";
+}
+
+TEST(FastIntegrator, CarveStopZeroIsTheDefaultAndRejectsNegative)
+{
+  EXPECT_EQ(IntegratorConfig().carve_stop_before_endpoint_m, 0.);
+  IntegratorConfig bad = config(0.05);
+  bad.carve_stop_before_endpoint_m = -0.01;
+  EXPECT_THROW(FastIntegrator{ bad }, std::invalid_argument);
+}

@@ -17,9 +17,19 @@ namespace spatial_change_detection
 {
 namespace builder
 {
+/**
+ * Default carve_stop_before_endpoint_m of the node and the build_octree CLI [m] (the core's
+ * IntegratorConfig keeps 0 = liboctomap). Chosen by bench/builder/carve_stop.sh: on two noisy
+ * recordings of one rack at 2 cm it cut occupied-vs-free disagreements by 44 % and raised the IoU
+ * vs ground truth from 0.52 to 0.58; more stop gained little and removes free space near surfaces.
+ */
+constexpr double kDefaultCarveStopM = 0.04;
+
 /** Everything octree_builder_node is configured with (names as in config/builder.yaml). */
 struct BuilderNodeConfig
 {
+  BuilderNodeConfig() { integrator.carve_stop_before_endpoint_m = kDefaultCarveStopM; }
+
   std::string frame_id = "world";     ///< fixed frame of the map; clouds are transformed into it
   IntegratorConfig integrator;        ///< resolution, sensor model, crop box, threads
   std::string searchable_space_file;  ///< searchable-space YAML, the crop box ("" = none/params)
