@@ -20,6 +20,8 @@ tolerance_m: 0.04            # [dyn] calibration/noise tolerance [m], rounded up
                              #       occupied leaf of the other tree lies within it; regions are shrunk by it (0 = SPEC §3)
 free_max_probability: 0.45   # [dyn] free leaves are evidence only if occupancy probability <= this (1 = SPEC §3)
 occupied_min_probability: 0.6  # [dyn] occupied leaves are evidence only if probability >= this (0 = SPEC §3)
+registration_max_shift_m: 0.0  # [dyn] octree mode: register the target onto the model (ICP) before comparing; estimates
+                             #       moving the compared space more than this [m] are rejected; 0 = off (default, SPEC)
 algorithm: fast              # [dyn] "fast" (near-linear) or "thesis" (the dissertation's nested loops; same results, slow)
 
 # --- Searchable space ---------------------------------------------------------------------------
@@ -34,3 +36,5 @@ searchable_max_z_m: 1.0      # [dyn]
 
 # --- Clustering ---------------------------------------------------------------------------------
 volume_threshold_m3: 0.001   # [dyn] clusters with less summed cell volume are dropped [m^3]
+extent_center: true          # [dyn] report the centre of the object's extent (cluster bounds, bottom taken down to the
+                             #       support it rests on) instead of the volume-weighted cell mean (false = SPEC §3)

@@ -6,3 +6,5 @@ tolerance_m: 0.0
 free_max_probability: 1.0
 occupied_min_probability: 0.0
 volume_threshold_m3: 0.001
+extent_center: false         # the volume-weighted mean of the cells
+registration_max_shift_m: 0.0

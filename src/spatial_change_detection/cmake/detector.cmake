@@ -11,6 +11,7 @@ add_library(scd_core
   src/detection_config.cpp
   src/octree_io.cpp
   src/regions_io.cpp
+  src/registration.cpp
 )
 target_link_libraries(scd_core ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
@@ -67,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
     test/test_fast_vs_thesis.cpp
+    test/test_registration_and_centre.cpp
     test/test_robustness.cpp
   )
   target_link_libraries(scd_test_core scd_core)

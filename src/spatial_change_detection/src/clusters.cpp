@@ -1,7 +1,9 @@
 #include "clusters.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 #include <tuple>
 
 namespace spatial_change_detection
@@ -32,6 +34,60 @@ Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution)
   cluster.cell_count = cells.size();
   cluster.cells = std::move(cells);
   return cluster;
+}
+
+namespace
+{
+bool occupiedAt(const octomap::OcTree& tree, double x, double y, double z)
+{
+  const octomap::OcTreeNode* node = tree.search(x, y, z);
+  return node && tree.isNodeOccupied(node);
+}
+
+/// The centre z of the support voxel below (x, y, from z downwards), or NaN if none is reached.
+double supportBelow(const octomap::OcTree& own, const octomap::OcTree& other, double x, double y, double z,
+                    double resolution, int max_steps)
+{
+  for (int step = 0; step < max_steps; ++step, z -= resolution)
+  {
+    if (!occupiedAt(own, x, y, z))
+      return std::numeric_limits<double>::quiet_NaN();  // the cluster's object ends here: floating
+    if (occupiedAt(other, x, y, z))
+      return z;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace
+
+void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
+                     int max_steps)
+{
+  for (int i = 0; i < 3; ++i)
+    cluster->center[i] = 0.5 * (cluster->min[i] + cluster->max[i]);
+  if (!own || !other || cluster->cells.empty())
+    return;
+  // Votes per support height, counted in voxels below the bottom (integers: exact ties).
+  std::map<int, std::size_t> votes;
+  const double bottom = cluster->min[2];
+  for (const Cell& cell : cluster->cells)
+  {
+    const BoundingBox box = cell.box(resolution);
+    if (box.min()[2] > bottom + 0.5 * resolution)
+      continue;  // not in the lowest layer
+    const double z = supportBelow(*own, *other, box.center()[0], box.center()[1], bottom - 0.5 * resolution,
+                                  resolution, max_steps);
+    if (!std::isnan(z))
+      ++votes[static_cast<int>(std::lround((bottom - 0.5 * resolution - z) / resolution))];
+  }
+  if (votes.empty())
+    return;
+  auto best = votes.begin();
+  for (auto it = votes.begin(); it != votes.end(); ++it)
+    if (it->second > best->second)
+      best = it;  // std::map is ordered by depth: ties keep the highest support
+  const double support_centre = bottom - 0.5 * resolution - best->first * resolution;
+  const double top_centre = cluster->max[2] - 0.5 * resolution;
+  cluster->center[2] = 0.5 * (support_centre + top_centre);
 }
 
 void clusterAndFilter(const DetectionAlgorithm& algorithm, Kind kind, const std::vector<Cell>& cells,

@@ -16,6 +16,16 @@ Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution);
 void clusterAndFilter(const DetectionAlgorithm& algorithm, Kind kind, const std::vector<Cell>& cells,
                       double resolution, double volume_threshold_m3, std::vector<Cluster>* out);
 
+/**
+ * Sets cluster->center to the centre of the object's estimated extent (DetectionConfig::
+ * extent_center): the middle of the cluster's bounds, except that with `own` and `other` trees
+ * (octree mode) the bottom goes down to the support: below each lowest cell, through cells `own`
+ * classifies occupied, at most max_steps voxels, the first cell both trees classify occupied;
+ * the most common such cell (the highest on ties) is the bottom's voxel.
+ */
+void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
+                     int max_steps);
+
 /// Exceeding first, then missing; by volume (largest first), then centre x, y, z, then region id.
 void sortClusters(std::vector<Cluster>* clusters);
 

@@ -70,6 +70,28 @@ std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const o
   return kept;
 }
 
+/// Where the registered target is resampled: the searchable box (or the target's bounds) grown
+/// by the tolerance ring, the largest accepted shift and two voxels, so every lookup the
+/// comparison makes around the compared space still finds the target's leaves.
+BoundingBox resampleRegion(const octomap::OcTree& target, const BoundingBox* clip, const DetectionConfig& config)
+{
+  BoundingBox box;
+  if (clip)
+  {
+    box = *clip;
+  }
+  else
+  {
+    double x0, y0, z0, x1, y1, z1;
+    target.getMetricMin(x0, y0, z0);
+    target.getMetricMax(x1, y1, z1);
+    box = BoundingBox::fromMinMax({ { x0, y0, z0 } }, { { x1, y1, z1 } });
+  }
+  const double grow = 2.0 * (config.tolerance_m + config.registration_max_shift_m + 2.0 * target.getResolution());
+  const Vec3& size = box.size();
+  return BoundingBox(box.center(), { { size[0] + grow, size[1] + grow, size[2] + grow } });
+}
+
 /// The box shrunk by margin_m on every side; false if nothing is left.
 bool shrinkBox(const BoundingBox& box, double margin_m, BoundingBox* out)
 {
@@ -142,14 +164,38 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
     return result;
   const auto algorithm = makeAlgorithm(config.algorithm);
   const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
-  const auto exceeding = contradictedCells(*algorithm, target, model, clip, config.exceeding_ratio, config);
-  const auto missing = contradictedCells(*algorithm, model, target, clip, config.missing_ratio, config);
+  // Registration is a shared pre-step: both algorithms compare the same (resampled) target.
+  std::unique_ptr<octomap::OcTree> aligned;
+  if (config.registration_max_shift_m > 0.0)
+  {
+    // Registered on the surroundings of the compared space too (shelves, posts just outside it).
+    const BoundingBox region = resampleRegion(target, clip, config);
+    result.registration =
+        estimateRegistration(model, target, clip ? &region : nullptr, evidenceRule(config), config.registration_max_shift_m);
+    if (result.registration.applied)
+      aligned = resampleTree(target, result.registration.target_to_model, region);
+  }
+  const octomap::OcTree& compared = aligned ? *aligned : target;
+  const auto exceeding = contradictedCells(*algorithm, compared, model, clip, config.exceeding_ratio, config);
+  const auto missing = contradictedCells(*algorithm, model, compared, clip, config.missing_ratio, config);
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();
   const double resolution = target.getResolution();
   clusterAndFilter(*algorithm, Kind::Exceeding, exceeding, resolution, config.volume_threshold_m3, &result.clusters);
+  const std::size_t first_missing = result.clusters.size();
   clusterAndFilter(*algorithm, Kind::Missing, missing, resolution, config.volume_threshold_m3, &result.clusters);
+  if (config.extent_center)
+  {
+    // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.
+    const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
+    for (std::size_t i = 0; i < result.clusters.size(); ++i)
+    {
+      const bool is_missing = i >= first_missing;
+      setExtentCenter(&result.clusters[i], resolution, is_missing ? &model : &compared,
+                      is_missing ? &compared : &model, steps);
+    }
+  }
   sortClusters(&result.clusters);
   result.timing.cluster_s = secondsSince(cluster_start);
   result.timing.total_s = secondsSince(start);
@@ -203,6 +249,8 @@ DetectionResult detectRegionChanges(const std::vector<Region>& regions, const oc
                        config.volume_threshold_m3, &found);
       for (Cluster& cluster : found)
       {
+        if (config.extent_center)
+          setExtentCenter(&cluster, resolution, nullptr, nullptr, 0);
         cluster.region_id = region.id;
         cluster.region_name = region.name;
         result.clusters.push_back(std::move(cluster));

@@ -59,6 +59,8 @@ std::string DetectionConfig::validate() const
     return "free_max_probability must be in [0, 1], got " + std::to_string(free_max_probability);
   if (!isRatio(occupied_min_probability))
     return "occupied_min_probability must be in [0, 1], got " + std::to_string(occupied_min_probability);
+  if (!std::isfinite(registration_max_shift_m) || registration_max_shift_m < 0.0)
+    return "registration_max_shift_m must be finite and >= 0, got " + std::to_string(registration_max_shift_m);
   if (searchable)
     return validateBox(searchable->box);
   return "";
@@ -73,6 +75,8 @@ DetectionConfig DetectionConfig::spec()
   config.tolerance_m = 0.0;
   config.free_max_probability = 1.0;
   config.occupied_min_probability = 0.0;
+  config.registration_max_shift_m = 0.0;
+  config.extent_center = false;
   return config;
 }
 

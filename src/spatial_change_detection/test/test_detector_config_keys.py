@@ -39,4 +39,5 @@ def test_detector_spec_yaml_sets_the_spec_values_of_node_params():
     static, dynamic = node_param_names()
     assert set(values) <= static | dynamic
     assert values == {"exceeding_ratio": 0.0, "missing_ratio": 0.0, "tolerance_m": 0.0, "free_max_probability": 1.0,
-                      "occupied_min_probability": 0.0, "volume_threshold_m3": 0.001}
+                      "occupied_min_probability": 0.0, "volume_threshold_m3": 0.001,
+                      "extent_center": False, "registration_max_shift_m": 0.0}

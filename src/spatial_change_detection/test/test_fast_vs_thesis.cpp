@@ -69,6 +69,9 @@ scd::DetectionConfig randomConfig(std::mt19937* rng, bool extensions)
     config.tolerance_m = tolerances[pick(*rng)];
     config.free_max_probability = std::bernoulli_distribution(0.5)(*rng) ? 0.35 : 1.0;
     config.occupied_min_probability = std::bernoulli_distribution(0.5)(*rng) ? 0.65 : 0.0;
+    // Shared pre/post steps: both algorithms must still agree with them on.
+    config.registration_max_shift_m = std::bernoulli_distribution(0.5)(*rng) ? 0.3 : 0.0;
+    config.extent_center = std::bernoulli_distribution(0.5)(*rng);
   }
   config.exceeding_ratio = ratios[pick(*rng)];
   config.missing_ratio = ratios[pick(*rng)];

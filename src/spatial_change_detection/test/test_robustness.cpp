@@ -221,6 +221,9 @@ TEST(DetectionConfig, SpecPresetIsTheExactSpecAndTheDefaultsAreRobust)
   EXPECT_EQ(spec.exceeding_ratio, 0.0);
   EXPECT_EQ(spec.missing_ratio, 0.0);
   EXPECT_TRUE(spec.validate().empty());
+  EXPECT_EQ(spec.registration_max_shift_m, 0.0);
+  EXPECT_FALSE(spec.extent_center);
+  EXPECT_TRUE(robust.extent_center);
   EXPECT_GT(robust.tolerance_m, 0.0);
   EXPECT_TRUE(robust.validate().empty());
 }
@@ -236,4 +239,7 @@ TEST(DetectionConfig, NewFieldsAreValidated)
   c = scd::DetectionConfig();
   c.occupied_min_probability = std::nan("");
   EXPECT_NE(c.validate().find("occupied_min_probability"), std::string::npos);
+  c = scd::DetectionConfig();
+  c.registration_max_shift_m = -0.1;
+  EXPECT_NE(c.validate().find("registration_max_shift_m"), std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include "spatial_change_detection/bounding_box.h"
 #include "spatial_change_detection/cell.h"
 #include "spatial_change_detection/detection_config.h"
+#include "spatial_change_detection/registration.h"
 
 namespace spatial_change_detection
 {
@@ -65,6 +66,8 @@ struct DetectionResult
   /// Exceeding first, then missing; each by volume (largest first), then centre x, y, z.
   std::vector<Cluster> clusters;
   Timing timing;
+  /// Octree mode with registration_max_shift_m > 0: the target-to-model estimate.
+  Registration registration;
   bool ok() const { return error.empty(); }
 };
 

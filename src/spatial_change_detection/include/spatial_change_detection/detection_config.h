@@ -62,6 +62,22 @@ struct DetectionConfig
   /// occupancy probability is >= this; occupied leaves below it count as unknown (they still
   /// block as possible surfaces in the tolerance test). <= the tree's threshold = SPEC. [0..1]
   double occupied_min_probability = 0.6;
+  /**
+   * Octree mode: before comparing, the target is registered onto the model (ICP over occupied
+   * cell centres, see registration.h) and resampled, removing the per-recording calibration
+   * offset. An estimate that moves a point of the compared space by more than this is rejected
+   * as unreliable (the target is then used as it is) [m], >= 0. 0 = no registration (SPEC).
+   */
+  double registration_max_shift_m = 0.0;
+  /**
+   * Which centre a cluster reports. false (SPEC): the volume-weighted mean of its cells. true:
+   * the centre of the object's estimated extent: per axis the middle between the outermost cells
+   * (the camera sees the front and top faces, so the cell mean sits on those faces, 5-10 cm off
+   * for a small box); in octree mode the bottom is taken down to the support the cluster rests
+   * on (the first cell below it occupied in both trees, through the cluster's own tree's occupied
+   * cells, at most tolerance + 1 voxel down), since the contact layer is never inconsistent.
+   */
+  bool extent_center = true;
   /// Clusters with less summed cell volume are dropped [m^3], >= 0.
   double volume_threshold_m3 = 0.001;
   /// Compare only inside this box; none = all space.

@@ -27,6 +27,7 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--tolerance", &o->config.tolerance_m },
     { "--free-max-probability", &o->config.free_max_probability },
     { "--occupied-min-probability", &o->config.occupied_min_probability },
+    { "--registration-max-shift", &o->config.registration_max_shift_m },
   };
   if (paths.count(flag))
   {
@@ -51,6 +52,16 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     const Algorithm algorithm = o->config.algorithm;
     o->config = value == "spec" ? DetectionConfig::spec() : DetectionConfig();
     o->config.algorithm = algorithm;
+    return true;
+  }
+  if (flag == "--center")
+  {
+    if (value != "extent" && value != "cells")
+    {
+      *error = "--center must be extent or cells, got '" + value + "'";
+      return false;
+    }
+    o->config.extent_center = value == "extent";
     return true;
   }
   if (flag == "--algorithm")
@@ -112,10 +123,13 @@ std::string cliUsage()
   return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
          "              [--semantics robust|spec] [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
          "              [--volume-threshold 0.001] [--tolerance 0.04] [--free-max-probability 0.45]\n"
-         "              [--occupied-min-probability 0.6] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
+         "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
+         "              [--center extent|cells] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3; --tolerance in m.\n"
-         "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins, ratios 0);\n"
+         "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins,\n"
+         "ratios 0, no registration, cell-mean centres); --registration-max-shift in m (0 = none);\n"
+         "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"
          "later flags override single values. --repeat N reports the median cycle time.\n"
          "Exit status: 0 done, 1 bad input (file, tree, regions, resolution), 2 usage error.\n";
 }

@@ -60,6 +60,17 @@ void writeCluster(const Cluster& c, std::ostream& out)
       << ", \"region_name\": " << quote(c.region_name) << "}";
 }
 
+void writeRegistration(const Registration& g, std::ostream& out)
+{
+  const Vec3 rpy = g.target_to_model.rpy();
+  const Vec3& t = g.target_to_model.translation;
+  out << "  \"registration\": {\"applied\": " << (g.applied ? "true" : "false") << ", \"translation\": ["
+      << number(t[0]) << ", " << number(t[1]) << ", " << number(t[2]) << "], \"rpy\": [" << number(rpy[0]) << ", "
+      << number(rpy[1]) << ", " << number(rpy[2]) << "], \"pairs\": " << g.correspondences
+      << ", \"iterations\": " << g.iterations << ", \"rms_before\": " << number(g.rms_before_m)
+      << ", \"rms_after\": " << number(g.rms_after_m) << ", \"note\": " << quote(g.note) << "},\n";
+}
+
 void writeTiming(const RunReport& r, std::ostream& out)
 {
   const Timing& t = r.result.timing;
@@ -86,7 +97,10 @@ void writeReportJson(const RunReport& r, std::ostream& out)
       << ",\n  \"volume_threshold\": " << number(r.config.volume_threshold_m3)
       << ",\n  \"tolerance\": " << number(r.config.tolerance_m)
       << ",\n  \"free_max_probability\": " << number(r.config.free_max_probability)
-      << ",\n  \"occupied_min_probability\": " << number(r.config.occupied_min_probability) << ",\n";
+      << ",\n  \"occupied_min_probability\": " << number(r.config.occupied_min_probability)
+      << ",\n  \"registration_max_shift\": " << number(r.config.registration_max_shift_m)
+      << ",\n  \"center\": " << quote(r.config.extent_center ? "extent" : "cells") << ",\n";
+  writeRegistration(r.result.registration, out);
   writeTiming(r, out);
   out << "  \"counts\": {\"exceeding\": " << exceeding << ", \"missing\": " << r.result.clusters.size() - exceeding
       << "},\n  \"clusters\": [";

@@ -80,6 +80,8 @@ DetectionConfig toDetectionConfig(const DetectorConfig& dynamic)
   config.tolerance_m = dynamic.tolerance_m;
   config.free_max_probability = dynamic.free_max_probability;
   config.occupied_min_probability = dynamic.occupied_min_probability;
+  config.registration_max_shift_m = dynamic.registration_max_shift_m;
+  config.extent_center = dynamic.extent_center;
   if (!parseAlgorithm(dynamic.algorithm, &config.algorithm))
     config.algorithm = Algorithm::Fast;  // the cfg enum only offers valid names
   if (dynamic.use_searchable_box)
