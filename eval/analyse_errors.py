@@ -98,11 +98,16 @@ def fmt(v):
 def analyse(ds, pipe, label, verbose):
     ds.with_grid = False
     ds.with_prototype = False
-    recs = bench.record(pipe, ds, lambda _: None)
-    results = bench.detect_pairs(pipe, ds, recs, lambda _: None)
+    steps = bench
+    if ds.name.startswith("real/"):
+        from scd_eval import mosd_bench as steps
+    recs = steps.record(pipe, ds, lambda _: None)
+    results = steps.detect_pairs(pipe, ds, recs, lambda _: None)
     margin = bench.margin_m(recs)
     import yaml
     for name, rec in sorted(recs.items()):
+        if not rec.truth:
+            continue
         with open(rec.truth) as f:
             cal = yaml.safe_load(f).get("calibration_error", {})
         print(f"recording {name}: calibration error t {cal.get('translation_m')} "
@@ -111,7 +116,7 @@ def analyse(ds, pipe, label, verbose):
     counts = collections.Counter()
     fn_counts = collections.Counter()
     for r in results:
-        parts = rack_parts(ds.scenes[r.target])
+        parts = rack_parts(ds.scenes[r.target]) if ds.name.startswith(("repro", "second")) else []
         lines = [registration_line(pipe, ds, recs, r)]
         for kind in ("exceeding", "missing"):
             changes = r.truth.changes(kind)
@@ -181,7 +186,8 @@ def use_private_detect(pipe, exe, extra):
     ident = tools.tree_hash([exe] + libs) + " ".join(extra)
     wrapper = os.path.join(args_tmp(), "detect")
     with open(wrapper, "w") as f:
-        f.write(f'#!/bin/sh\nLD_LIBRARY_PATH={lib}:$LD_LIBRARY_PATH exec {exe} {" ".join(extra)} "$@"\n')
+        flags = " ".join(extra)
+        f.write(f'#!/bin/sh\nLD_LIBRARY_PATH={lib}:$LD_LIBRARY_PATH exec {exe} {flags} "$@"\n')
     os.chmod(wrapper, 0o755)
     original = pipe._tool
 
@@ -200,7 +206,7 @@ def args_tmp():
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--set", default="repro", choices=("repro", "ideal", "layout3", "noise-x2"))
+    p.add_argument("--set", default="repro", choices=("repro", "ideal", "layout3", "noise-x2", "mosd"))
     p.add_argument("--frames", type=int, default=60)
     p.add_argument("--cache", default=os.path.join(EVAL_DIR, "cache"))
     p.add_argument("-v", "--verbose", action="store_true", help="also list the TPs")
@@ -210,6 +216,8 @@ def main(argv=None):
     args = p.parse_args(argv)
     if args.set == "repro":
         ds = datasets.repro(args.frames, "vga")
+    elif args.set == "mosd":
+        ds = datasets.mosd()
     elif args.set == "ideal":
         ds = datasets.repro_ideal(args.frames, "vga")
     else:
