@@ -116,7 +116,8 @@ def analyse(ds, pipe, label, verbose):
     counts = collections.Counter()
     fn_counts = collections.Counter()
     for r in results:
-        parts = rack_parts(ds.scenes[r.target]) if ds.name.startswith(("repro", "second")) else []
+        simulated = ds.name.startswith(("repro", "second"))
+        parts = rack_parts(ds.scenes[r.target]) if simulated else []
         lines = [registration_line(pipe, ds, recs, r)]
         for kind in ("exceeding", "missing"):
             changes = r.truth.changes(kind)
@@ -206,7 +207,8 @@ def args_tmp():
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--set", default="repro", choices=("repro", "ideal", "layout3", "noise-x2", "mosd"))
+    p.add_argument("--set", default="repro",
+                   choices=("repro", "ideal", "layout3", "noise-x2", "mosd"))
     p.add_argument("--frames", type=int, default=60)
     p.add_argument("--cache", default=os.path.join(EVAL_DIR, "cache"))
     p.add_argument("-v", "--verbose", action="store_true", help="also list the TPs")
