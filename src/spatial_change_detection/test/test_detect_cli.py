@@ -118,3 +118,25 @@ def test_tolerance_absorbs_a_one_voxel_shift_and_semantics_spec_restores_spec(tm
     assert report["counts"] == {"exceeding": 1, "missing": 1}
     assert (report["tolerance"], report["free_max_probability"], report["occupied_min_probability"]) == (0, 1, 0)
     assert run("--model", model, "--target", target, "--semantics", "loose", "--json", out).returncode == 2
+
+
+def test_center_flag_and_registration_report(tmp_path):
+    # An L-shaped block: the cell mean and the middle of the bounds differ.
+    model = scene(tmp_path / "model.ot", [])
+    target = scene(tmp_path / "target.ot", [((0.5, 0.5, 1.0), (0.8, 0.6, 1.2)), ((0.5, 0.6, 1.1), (0.6, 0.9, 1.2))])
+    out = tmp_path / "out.json"
+    assert run("--model", model, "--target", target, "--json", out).returncode == 0
+    report = json.loads(out.read_text())
+    assert report["center_estimate"] == "extent" and report["registration_max_shift"] == 0
+    assert report["registration"]["applied"] is False
+    (cluster,) = report["clusters"]
+    assert cluster["center"] == pytest.approx([(a + b) / 2 for a, b in zip(cluster["min"], cluster["max"])])
+    assert run("--model", model, "--target", target, "--center", "cells", "--json", out).returncode == 0
+    report = json.loads(out.read_text())
+    assert report["center_estimate"] == "cells"
+    assert report["clusters"][0]["center"] != pytest.approx(cluster["center"])
+    assert run("--model", model, "--target", target, "--center", "middle", "--json", out).returncode == 2
+    assert run("--model", model, "--target", target, "--registration-max-shift", 0.2, "--json", out).returncode == 0
+    report = json.loads(out.read_text())
+    assert report["registration_max_shift"] == pytest.approx(0.2)
+    assert set(report["registration"]) >= {"applied", "translation", "rpy", "pairs", "rms_before", "note"}
