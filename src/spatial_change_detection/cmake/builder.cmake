@@ -57,7 +57,7 @@ target_link_libraries(build_octree scd_builder_ros)
 add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
 target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS bench_builder octree_flips build_octree octree_builder_node octree_truth_iou scd_builder_ros
+install(TARGETS bench_builder build_octree octree_builder_node octree_flips octree_truth_iou scd_builder_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
