@@ -16,6 +16,8 @@ sensor_model:
 
 # --- searchable space: only voxels inside this box are updated ---------------------------------
 searchable_space_file: ""     # searchable-space YAML (frame_id, min, max); wins over the lists below
+crop_margin_m: 0.15           # [m] the map is built this far beyond the searchable box (the detector compares
+                              #     inside the exact box but needs the support just below a box); 0 = crop at the box
 searchable_space:
   min: []                     # [m] [x, y, z] lower corner in frame_id; [] together with max = no box
   max: []                     # [m] [x, y, z] upper corner in frame_id

@@ -38,7 +38,7 @@ class DataSet:
     sim_args: tuple = ()
     octree_resolution_m: float = 0.0
     with_grid: bool = True
-    # Octrees are built in the searchable box grown by this [m]: the detector's tolerance ring
+    # Octrees are built in the searchable box grown by this [m] (build_octree --crop-margin): the detector's tolerance ring
     # and registration need the surfaces just outside the compared space (a shelf top 1 cm
     # under the box's floor shifted 2 cm by a calibration error is otherwise cut off, and the
     # free cells above it look like a missing shelf).
@@ -75,10 +75,8 @@ def record(pipe, ds, tick):
         rec.bag, rec.truth = pipe.simulate(scene, rec.seed, ds.trajectory, ds.frames,
                                            ds.resolution, ds.sim_args, ds.noise_scale)
         tick(f"{ds.name}: simulated {name}")
-        build_box = None
-        if ds.searchable:
-            build_box = pipe.grown_searchable(ds.searchable, ds.build_margin_m)
-        rec.octree = pipe.build_octree(rec.bag, ds.octree_resolution_m or None, build_box)
+        margin = ("--crop-margin", str(ds.build_margin_m)) if ds.searchable else ()
+        rec.octree = pipe.build_octree(rec.bag, ds.octree_resolution_m or None, ds.searchable, margin)
         tick(f"{ds.name}: octree {name}")
         if ds.with_prototype:
             rec.cloud = pipe.merged_pcd(rec.bag, ds.crop)

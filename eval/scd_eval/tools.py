@@ -109,23 +109,6 @@ class Pipeline:
         d = self.cache.produce("sim", key, make)
         return os.path.join(d, "rec.bag"), os.path.join(d, "rec_truth.yaml")
 
-    def grown_searchable(self, searchable, margin_m):
-        """Path of a searchable YAML grown by margin_m on every side (the input if 0)."""
-        if not margin_m:
-            return searchable
-        import yaml
-        key = key_of(step="searchable", inputs=file_hash(searchable), margin=margin_m)
-
-        def make(d):
-            with open(searchable) as f:
-                box = yaml.safe_load(f)
-            box["min"] = [float(v) - margin_m for v in box["min"]]
-            box["max"] = [float(v) + margin_m for v in box["max"]]
-            with open(os.path.join(d, "searchable.yaml"), "w") as f:
-                yaml.safe_dump(box, f, default_flow_style=None)
-
-        return os.path.join(self.cache.produce("searchable", key, make), "searchable.yaml")
-
     def build_octree(self, bag, resolution_m=None, searchable=None, extra_args=()):
         """Path of the .ot octree built from a bag by build_octree."""
         exe, ident = self._tool("spatial_change_detection", "build_octree")

@@ -20,7 +20,8 @@ namespace
 const char* kUsage =
     "usage: build_octree --bag X.bag --out X.ot|X.bt [options]\n"
     "  --resolution M      leaf size [m] (default 0.05, or the --config file's)\n"
-    "  --searchable S.yaml searchable-space box: only voxels inside are built\n"
+    "  --searchable S.yaml searchable-space box: only voxels inside it (grown by --crop-margin) are built\n"
+    "  --crop-margin M     build this far beyond the searchable box [m] (default 0.15; param crop_margin_m)\n"
     "  --config B.yaml     builder parameters (config/builder.yaml layout: sensor_model/*, ...)\n"
     "  --max-range M       cut rays at M metres (default unlimited)\n"
     "  --carve-stop M      end free-space carving M metres before each endpoint (default 0.04;\n"
@@ -35,7 +36,7 @@ const char* kUsage =
 struct Args
 {
   sb::BagSourceOptions source;
-  std::string out, config, searchable, resolution, max_range, threads, carve_stop;
+  std::string out, config, searchable, resolution, max_range, threads, carve_stop, crop_margin;
 };
 
 Args parseArgs(int argc, char** argv)
@@ -57,6 +58,7 @@ Args parseArgs(int argc, char** argv)
     else if (key == "--max-range") a.max_range = v;
     else if (key == "--threads") a.threads = v;
     else if (key == "--carve-stop") a.carve_stop = v;
+    else if (key == "--crop-margin") a.crop_margin = v;
     else if (key == "--frame-id") a.source.frame_id = v;
     else if (key == "--depth-topic") a.source.depth_topic = v;
     else if (key == "--info-topic") a.source.info_topic = v;
@@ -71,12 +73,16 @@ Args parseArgs(int argc, char** argv)
 
 sb::IntegratorConfig makeConfig(const Args& a)
 {
-  sb::IntegratorConfig c = sb::BuilderNodeConfig().integrator;  // the node's defaults
+  sb::BuilderNodeConfig node;  // the node's defaults
   if (!a.config.empty())
   {
     sb::YamlParamSource params(a.config);
-    c = sb::readBuilderNodeConfig(params).integrator;
+    node = sb::readBuilderNodeConfig(params);
   }
+  sb::IntegratorConfig c = node.integrator;
+  const double crop_margin_m = a.crop_margin.empty() ? node.crop_margin_m : std::stod(a.crop_margin);
+  if (!(crop_margin_m >= 0.0))
+    throw std::invalid_argument("--crop-margin must be >= 0 [m]");
   if (!a.resolution.empty())
     c.resolution_m = std::stod(a.resolution);
   if (!a.max_range.empty())
@@ -91,7 +97,7 @@ sb::IntegratorConfig makeConfig(const Args& a)
     if (s.frame_id != a.source.frame_id)
       throw std::invalid_argument("searchable space is in frame '" + s.frame_id + "', the map in '" +
                                   a.source.frame_id + "'");
-    c.crop = s.box;
+    c.crop = s.box.grown(crop_margin_m);
   }
   c.validate();
   return c;

@@ -44,13 +44,15 @@ void BuilderNodeConfig::validate() const
     throw std::invalid_argument("save_path must not be empty");
   if (tf_queue_size < 1)
     throw std::invalid_argument("tf_queue_size must be >= 1");
+  if (!(crop_margin_m >= 0.0))
+    throw std::invalid_argument("crop_margin_m must be >= 0 [m]");
 }
 
 std::string BuilderNodeConfig::toString() const
 {
   std::ostringstream out;
   out << "frame_id " << frame_id << "; " << integrator.toString() << "; searchable_space_file '"
-      << searchable_space_file << "'; publish_rate_hz " << publish_rate_hz << "; save_path '" << save_path
+      << searchable_space_file << "'; crop_margin_m " << crop_margin_m << "; publish_rate_hz " << publish_rate_hz << "; save_path '" << save_path
       << "'; save_on_shutdown " << (save_on_shutdown ? "true" : "false") << "; tf_queue_size " << tf_queue_size;
   return out.str();
 }
@@ -65,6 +67,7 @@ BuilderNodeConfig readBuilderNodeConfig(ParamSource& src)
   c.integrator.carve_stop_before_endpoint_m =
       src.getDouble("carve_stop_before_endpoint_m", c.integrator.carve_stop_before_endpoint_m);
   c.searchable_space_file = src.getString("searchable_space_file", c.searchable_space_file);
+  c.crop_margin_m = src.getDouble("crop_margin_m", c.crop_margin_m);
   c.integrator.crop = readCropParams(src);
   c.publish_rate_hz = src.getDouble("publish_rate_hz", c.publish_rate_hz);
   c.save_path = src.getString("save_path", c.save_path);
@@ -80,6 +83,8 @@ BuilderNodeConfig readBuilderNodeConfig(ParamSource& src)
     c.integrator.crop = s.box;
   }
   c.validate();
+  if (c.integrator.crop)
+    c.integrator.crop = c.integrator.crop->grown(c.crop_margin_m);
   return c;
 }
 

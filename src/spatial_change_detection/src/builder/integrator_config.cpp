@@ -40,6 +40,12 @@ void AxisBox::validate() const
   }
 }
 
+AxisBox AxisBox::grown(double margin_m) const
+{
+  const octomap::point3d margin(margin_m, margin_m, margin_m);
+  return AxisBox{ min - margin, max + margin };
+}
+
 void IntegratorConfig::validate() const
 {
   require(std::isfinite(resolution_m) && resolution_m > 0., "resolution must be finite and > 0 [m]");

@@ -103,7 +103,8 @@ TEST(BuilderParams, SearchableSpaceFileBecomesTheCropBoxAndFramesMustMatch)
   sb::YamlParamSource src(yaml);
   const sb::BuilderNodeConfig c = sb::readBuilderNodeConfig(src);
   ASSERT_TRUE(c.integrator.crop.has_value());
-  EXPECT_FLOAT_EQ(c.integrator.crop->max.z(), 3.f);
+  EXPECT_FLOAT_EQ(c.integrator.crop->max.z(), float(3.0 + sb::kDefaultCropMarginM));
+  EXPECT_FLOAT_EQ(c.integrator.crop->min.x(), float(-sb::kDefaultCropMarginM));
   sb::YamlParamSource other(writeTemp("params_map.yaml", "frame_id: map\nsearchable_space_file: " +
                                                     writeTemp("ss2.yaml", "frame_id: world\nmin: [0, 0, 0]\n"
                                                                           "max: [1, 2, 3]\n") +
@@ -111,6 +112,21 @@ TEST(BuilderParams, SearchableSpaceFileBecomesTheCropBoxAndFramesMustMatch)
   EXPECT_THROW(sb::readBuilderNodeConfig(other), std::invalid_argument);
   sb::YamlParamSource half(writeTemp("params_half.yaml", "searchable_space:\n  min: [0, 0, 0]\n  max: []\n"));
   EXPECT_THROW(sb::readBuilderNodeConfig(half), std::invalid_argument);
+}
+
+TEST(BuilderParams, CropMarginGrowsTheSearchableBoxOnEverySideAndMustNotBeNegative)
+{
+  const std::string box = "searchable_space:\n  min: [0, 0, 0]\n  max: [1, 2, 3]\n";
+  sb::YamlParamSource exact(writeTemp("params_m0.yaml", box + "crop_margin_m: 0\n"));
+  const sb::BuilderNodeConfig at_box = sb::readBuilderNodeConfig(exact);
+  ASSERT_TRUE(at_box.integrator.crop.has_value());
+  EXPECT_FLOAT_EQ(at_box.integrator.crop->max.y(), 2.f);
+  sb::YamlParamSource wide(writeTemp("params_m25.yaml", box + "crop_margin_m: 0.25\n"));
+  const sb::BuilderNodeConfig grown = sb::readBuilderNodeConfig(wide);
+  EXPECT_FLOAT_EQ(grown.integrator.crop->min.z(), -0.25f);
+  EXPECT_FLOAT_EQ(grown.integrator.crop->max.x(), 1.25f);
+  sb::YamlParamSource negative(writeTemp("params_neg.yaml", box + "crop_margin_m: -0.1\n"));
+  EXPECT_THROW(sb::readBuilderNodeConfig(negative), std::invalid_argument);
 }
 
 TEST(OctreeFile, SavesByExtensionAndRejectsOthers)

@@ -24,6 +24,8 @@ namespace builder
  * vs ground truth from 0.52 to 0.58; more stop gained little and removes free space near surfaces.
  */
 constexpr double kDefaultCarveStopM = 0.04;
+/** Default of BuilderNodeConfig::crop_margin_m [m] (chosen by the evaluation, eval/README.md). */
+constexpr double kDefaultCropMarginM = 0.15;
 
 /** Everything octree_builder_node is configured with (names as in config/builder.yaml). */
 struct BuilderNodeConfig
@@ -33,6 +35,10 @@ struct BuilderNodeConfig
   std::string frame_id = "world";     ///< fixed frame of the map; clouds are transformed into it
   IntegratorConfig integrator;        ///< resolution, sensor model, crop box, threads
   std::string searchable_space_file;  ///< searchable-space YAML, the crop box ("" = none/params)
+  /// The map is built this far [m] beyond the searchable space on every side: the detector
+  /// compares inside the exact box, and needs the support under a box's bottom face (a shelf
+  /// just below the box floor) that a crop at the box itself would cut away.
+  double crop_margin_m = kDefaultCropMarginM;
   double publish_rate_hz = 1.0;       ///< map publishing rate [Hz]; <= 0: after every cloud
   std::string save_path = "octree.ot";  ///< file for ~save and save_on_shutdown (.ot or .bt)
   bool save_on_shutdown = false;      ///< write save_path when the node exits

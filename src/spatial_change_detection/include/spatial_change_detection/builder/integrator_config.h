@@ -23,6 +23,8 @@ struct AxisBox
   bool contains(const octomap::point3d& p) const;
   /** @throws std::invalid_argument unless every coordinate is finite and max > min per axis. */
   void validate() const;
+  /** @return the box grown by margin_m [m] on every side. */
+  AxisBox grown(double margin_m) const;
 };
 
 /**
