@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The live chain of `make demo`: octree files -> detector_node -> wm_json_bridge -> journal.
-     roslaunch launch/demo.launch mode:=octree model_file:=$(pwd)/before.bt target_file:=$(pwd)/after.bt
-     roslaunch launch/demo.launch mode:=regions regions_file:=$(pwd)/regions.yaml target_file:=$(pwd)/after.bt -->
+     roslaunch launch/demo.launch mode:=octree model_file:=$(pwd)/before.ot target_file:=$(pwd)/after.ot
+     roslaunch launch/demo.launch mode:=regions regions_file:=$(pwd)/regions.yaml target_file:=$(pwd)/after.ot -->
 <launch>
   <!-- "octree" (model octree vs target octree) or "regions" (World Model regions vs target octree) -->
   <arg name="mode" default="octree"/>

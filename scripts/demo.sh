@@ -34,16 +34,16 @@ step "2. two simulated aisle passes (Kinect-like noise, a different calibration 
 rosrun scenario_sim make_scenario "$out/before_scene.yaml" --trajectory aisle --frames 40 --seed 1 --out "$out/before.bag"
 rosrun scenario_sim make_scenario "$out/after_scene.yaml" --trajectory aisle --frames 40 --seed 2 --out "$out/after.bag"
 
-step "3. octrees from the recordings (2 cm)"
-rosrun spatial_change_detection build_octree --bag "$out/before.bag" --out "$out/before.bt" --resolution 0.02
-rosrun spatial_change_detection build_octree --bag "$out/after.bag" --out "$out/after.bt" --resolution 0.02
+step "3. octrees from the recordings (2 cm, full .ot: the detector weighs each leaf's probability)"
+rosrun spatial_change_detection build_octree --bag "$out/before.bag" --out "$out/before.ot" --resolution 0.02
+rosrun spatial_change_detection build_octree --bag "$out/after.bag" --out "$out/after.ot" --resolution 0.02
 
 step "4. offline detection, both modes"
 rosrun wm_json_bridge wm_to_regions "$model" --out "$out/regions.yaml"
-rosrun spatial_change_detection detect --model "$out/before.bt" --target "$out/after.bt" --json "$out/octree_mode.json"
-rosrun spatial_change_detection detect --regions "$out/regions.yaml" --target "$out/after.bt" --json "$out/regions_mode.json"
-scripts/demo/print_report.py "$out/octree_mode.json" "octree mode (before.bt vs after.bt)"
-scripts/demo/print_report.py "$out/regions_mode.json" "regions mode (World Model regions vs after.bt)"
+rosrun spatial_change_detection detect --model "$out/before.ot" --target "$out/after.ot" --json "$out/octree_mode.json"
+rosrun spatial_change_detection detect --regions "$out/regions.yaml" --target "$out/after.ot" --json "$out/regions_mode.json"
+scripts/demo/print_report.py "$out/octree_mode.json" "octree mode (before.ot vs after.ot)"
+scripts/demo/print_report.py "$out/regions_mode.json" "regions mode (World Model regions vs after.ot)"
 
 step "5. live: detector_node + wm_json_bridge -> JSON World Model updates"
 port=$((20000 + RANDOM % 20000))
@@ -62,8 +62,8 @@ run_live() {  # mode, extra detect.launch args...
   kill -INT "$launch_pid" 2>/dev/null || true
   wait "$launch_pid" 2>/dev/null || true
 }
-run_live octree model_file:="$out/before.bt" target_file:="$out/after.bt"
-run_live regions regions_file:="$out/regions.yaml" target_file:="$out/after.bt"
+run_live octree model_file:="$out/before.ot" target_file:="$out/after.ot"
+run_live regions regions_file:="$out/regions.yaml" target_file:="$out/after.ot"
 
 for mode in octree regions; do
   step "World Model updates, $mode mode (journal: $out/journal_$mode.jsonl)"

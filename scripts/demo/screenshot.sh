@@ -12,7 +12,7 @@ set -u
 mode=${1:-octree}
 png=${2:-$root/demo_output/detections_$mode.png}
 out=${DEMO_OUTPUT:-$root/demo_output}
-[ -f "$out/after.bt" ] || { echo "run scripts/demo.sh first (no $out/after.bt)" >&2; exit 1; }
+[ -f "$out/after.ot" ] || { echo "run scripts/demo.sh first (no $out/after.ot)" >&2; exit 1; }
 
 display=:$((90 + RANDOM % 9))
 port=$((20000 + RANDOM % 20000))
@@ -22,8 +22,8 @@ cleanup() { for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; do
 trap cleanup EXIT
 
 Xvfb "$display" -screen 0 1200x800x24 >/dev/null 2>&1 & pids+=($!)
-args=(mode:="$mode" target_file:="$out/after.bt")
-if [ "$mode" = octree ]; then args+=(model_file:="$out/before.bt"); else args+=(regions_file:="$out/regions.yaml"); fi
+args=(mode:="$mode" target_file:="$out/after.ot")
+if [ "$mode" = octree ]; then args+=(model_file:="$out/before.ot"); else args+=(regions_file:="$out/regions.yaml"); fi
 roslaunch -p "$port" launch/detect.launch "${args[@]}" >"$out/screenshot_$mode.log" 2>&1 & pids+=($!)
 sleep 3
 rosrun region_definition_tool merge_clouds "$out/after.bag" -o "$out/after_merged.pcd" --voxel-size-m 0.02 \
