@@ -7,7 +7,12 @@ from .bench import DataSet, PairResult, Recording
 from .reports_in import load_detections, load_prototype, octree_resolution
 
 # Where the captures are read from (never copied into the repo); MOSD_DIR overrides.
-MOSD_DIR = os.environ.get("MOSD_DIR", "/work/shared/data/mosd")
+# The project's shared/ folder sits beside the repository (as on CI); /work/shared is this
+# workplace's copy of it.
+_BESIDE_REPO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "data", "mosd")
+MOSD_DIR = os.environ.get("MOSD_DIR") or next(
+    (d for d in (os.path.normpath(_BESIDE_REPO), "/work/shared/data/mosd") if os.path.isdir(d)),
+    os.path.normpath(_BESIDE_REPO))
 NAMES = tuple(str(n) for n in range(33, 43))
 
 
