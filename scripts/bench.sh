@@ -2,12 +2,8 @@
 # Runs every benchmark (bench/run_*.sh); each writes its figures to bench/results/<name>.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH=/usr/bin:$PATH
-# setup.bash reads unset variables, so it runs without -u.
-set +u
-# shellcheck disable=SC1091
-source devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
 mkdir -p bench/results
 status=0
 for bench in bench/run_*.sh; do

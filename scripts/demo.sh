@@ -11,11 +11,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-export PATH=/usr/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
 
 out=${DEMO_OUTPUT:-$root/demo_output}
 model=$root/config/world_model_example.json

@@ -6,12 +6,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-export PATH=/usr/bin:$PATH
-# setup.bash reads unset variables, so it runs without -u.
-set +u
-# shellcheck disable=SC1091
-source devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
 results=$root/build/test_results
 rm -rf "$results"
 mkdir -p "$results/pytest"

@@ -4,11 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
-export PATH=/usr/bin:$PATH
-set +u
-# shellcheck disable=SC1091
-source devel/setup.bash
-set -u
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
 mode=${1:-octree}
 png=${2:-$root/demo_output/detections_$mode.png}
 out=${DEMO_OUTPUT:-$root/demo_output}
