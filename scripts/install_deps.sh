@@ -23,7 +23,7 @@ PACKAGES=(
   # tests
   googletest libgtest-dev librostest-dev python3-rostest
   # RViz under a virtual screen, and screenshots of it
-  rviz xvfb imagemagick x11-utils
+  rviz xvfb imagemagick x11-utils libgl1-mesa-dri fonts-dejavu-core
 )
 
 die() { echo "install_deps.sh: ERROR: $*" >&2; exit 1; }
@@ -59,7 +59,8 @@ install_packages() {
     die "these packages are not in this distribution's archive: ${unavailable[*]}." \
         "Debian's ROS 1 packages (catkin, ros-base-dev, ...) exist in Debian 12 and 13 only."
   fi
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "$@"
+  # With recommends: RViz under Xvfb needs Mesa's software GL driver and fonts, which come as such.
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "$@"
 }
 
 verify() {
