@@ -1,9 +1,10 @@
-// `fast`: overlap counts by one root-to-cell descent per query (plus the subtree under it), and
-// clustering by union-find over cell ids with hash lookups of the 26 neighbour positions.
-// Query cells of one tree are disjoint, so each node of the other tree is visited by at most one
-// query: comparison is O(N * depth + M), clustering O(N * 26 * depths present). The tolerance
-// ring (only for cells the ratio test flags) is one descent per cell over integer key ranges:
-// O(depth + (2k+1)^3) for a finest cell.
+// `fast`: the ratio test by one walk over both trees together (each node of one tree with the
+// node of the other on the same cube; subtrees unknown in the other are skipped), and clustering
+// by union-find over cell ids with open-addressing hash lookups of the neighbour positions.
+// Comparison is O(N + M) node visits, clustering O(N * 26 * depths present). The tolerance ring
+// (only for cells the ratio test flags) is one descent per cell over integer key ranges from the
+// smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
+#include <algorithm>
 #include <numeric>
 #include <unordered_map>
 
@@ -49,6 +50,116 @@ OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query, const Ev
   countSubtree(tree, node, rule, &count);
   return count;
 }
+
+/// countUnder, continued from `node`: the node of `tree` at depth `node_depth` that covers
+/// `query` (or a coarser leaf covering it).
+OverlapCount countBelow(const octomap::OcTree& tree, const octomap::OcTreeNode* node, int node_depth,
+                        const Cell& query, const EvidenceRule& rule)
+{
+  OverlapCount count;
+  const octomap::OcTreeKey key = query.minKey();
+  for (int depth = node_depth; depth < query.depth; ++depth)
+  {
+    if (!tree.nodeHasChildren(node))
+      break;
+    const unsigned pos = octomap::computeChildIdx(key, kMaxDepth - 1 - depth);
+    if (!tree.nodeChildExists(node, pos))
+      return count;
+    node = tree.getNodeChild(node, pos);
+  }
+  countSubtree(tree, node, rule, &count);
+  return count;
+}
+
+/**
+ * ratioContradicted as one walk over both trees: each node of `tree` goes with the node of
+ * `other` on the same cube (or the coarser leaf of `other` covering it). Subtrees with no node in
+ * `other` (unknown there: no evidence) are skipped, and no query descends from the root; the
+ * counts are countUnder's, so the cells are the default composition's. Visits each node of
+ * either tree at most once (plus the clip pieces' short descents).
+ */
+class JointWalk
+{
+public:
+  JointWalk(const octomap::OcTree& tree, const octomap::OcTree& other, const BoundingBox* clip,
+            const EvidenceRule& rule, double ratio)
+    : tree_(tree), other_(other), clip_(clip), rule_(rule), ratio_(ratio), resolution_(tree.getResolution())
+  {
+  }
+
+  std::vector<Cell> run()
+  {
+    if (tree_.getRoot() && other_.getRoot())
+    {
+      Cell root;
+      root.depth = 0;
+      visit(tree_.getRoot(), other_.getRoot(), 0, root);
+    }
+    std::sort(found_.begin(), found_.end());
+    return std::move(found_);
+  }
+
+private:
+  void visit(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  {
+    if (clip_ && !cell.box(resolution_).overlaps(*clip_))
+      return;
+    if (!tree_.nodeHasChildren(node))
+    {
+      leaf(node, peer, peer_depth, cell);
+      return;
+    }
+    const bool peer_is_leaf = !other_.nodeHasChildren(peer);
+    for (unsigned pos = 0; pos < 8; ++pos)
+    {
+      if (!tree_.nodeChildExists(node, pos))
+        continue;
+      if (peer_is_leaf)
+      {
+        visit(tree_.getNodeChild(node, pos), peer, peer_depth, cell.child(static_cast<int>(pos)));
+      }
+      else if (other_.nodeChildExists(peer, pos))
+      {
+        visit(tree_.getNodeChild(node, pos), other_.getNodeChild(peer, pos), cell.depth + 1,
+              cell.child(static_cast<int>(pos)));
+      }
+      // else: unknown in `other`, so every count below is 0 and nothing there is contradicted
+    }
+  }
+
+  void leaf(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  {
+    Cell leaf = cell;
+    leaf.occupied = tree_.isNodeOccupied(node);
+    leaf.log_odds = node->getLogOdds();
+    if (rule_.classify(leaf) != Evidence::Occupied)
+      return;
+    if (!clip_)
+    {
+      check(leaf, peer, peer_depth);
+      return;
+    }
+    pieces_.clear();
+    clipCell(leaf, *clip_, resolution_, &pieces_);
+    for (const Cell& piece : pieces_)
+      check(piece, peer, peer_depth);
+  }
+
+  void check(const Cell& cell, const octomap::OcTreeNode* peer, int peer_depth)
+  {
+    if (contradicts(countBelow(other_, peer, peer_depth, cell, rule_), ratio_))
+      found_.push_back(cell);
+  }
+
+  const octomap::OcTree& tree_;
+  const octomap::OcTree& other_;
+  const BoundingBox* clip_;
+  const EvidenceRule rule_;
+  const double ratio_;
+  const double resolution_;
+  std::vector<Cell> pieces_;  ///< scratch: one leaf cut to the clip box
+  std::vector<Cell> found_;
+};
 
 /// Inclusive ranges of finest-voxel keys per axis.
 struct KeyRange
@@ -118,9 +229,33 @@ bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_vox
     grown.lo[i] -= ring_voxels;
     grown.hi[i] += ring_voxels;
   }
-  Cell root_cell;
-  root_cell.depth = 0;
-  return occupiedInRing(tree, root, root_cell, grown, cell);
+  // Start at the smallest node containing all of `grown` (what lies outside it cannot
+  // intersect): its ancestors have 8 children to test per level and contain the query, so they
+  // never answer.
+  Cell start;
+  start.depth = 0;
+  const octomap::OcTreeNode* node = root;
+  while (start.depth < kMaxDepth)
+  {
+    const int shift = kMaxDepth - 1 - start.depth;
+    int pos = 0;
+    bool common = true;
+    for (int i = 0; i < 3 && common; ++i)
+    {
+      common = grown.lo[i] >= 0 && grown.hi[i] < (std::int64_t{ 1 } << kMaxDepth) &&
+               (grown.lo[i] >> shift) == (grown.hi[i] >> shift);
+      pos |= static_cast<int>((grown.lo[i] >> shift) & 1) << i;
+    }
+    if (!common)
+      break;
+    if (!tree.nodeHasChildren(node))
+      return false;  // a leaf containing the query: overlaps it, so it is not in the ring
+    if (!tree.nodeChildExists(node, static_cast<unsigned>(pos)))
+      return false;  // unknown around the query
+    node = tree.getNodeChild(node, static_cast<unsigned>(pos));
+    start = start.child(pos);
+  }
+  return occupiedInRing(tree, node, start, grown, cell);
 }
 
 class UnionFind
@@ -155,9 +290,68 @@ std::uint64_t ancestorId(const std::array<std::uint32_t, 3>& index, int from_dep
   return ancestor.id();
 }
 
+/// Cell id -> index into the cells, open addressing with linear probing (no per-entry
+/// allocation; the clustering's lookups dominate its cost).
+class CellIndex
+{
+public:
+  explicit CellIndex(std::size_t n)
+  {
+    std::size_t capacity = 16;
+    while (capacity < 2 * n)
+      capacity *= 2;
+    mask_ = capacity - 1;
+    slots_.assign(capacity, Slot{ kEmpty, 0 });
+  }
+  /// Keeps the first index given for an id.
+  void insert(std::uint64_t id, std::size_t index)
+  {
+    for (std::size_t at = slotOf(id);; at = (at + 1) & mask_)
+    {
+      if (slots_[at].id == id)
+        return;
+      if (slots_[at].id == kEmpty)
+      {
+        slots_[at] = Slot{ id, index };
+        return;
+      }
+    }
+  }
+  /// @return false if the id is absent.
+  bool find(std::uint64_t id, std::size_t* index) const
+  {
+    for (std::size_t at = slotOf(id);; at = (at + 1) & mask_)
+    {
+      if (slots_[at].id == id)
+      {
+        *index = slots_[at].index;
+        return true;
+      }
+      if (slots_[at].id == kEmpty)
+        return false;
+    }
+  }
+
+private:
+  // Cell ids use bits 0..52 only.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{ 0 };
+  struct Slot
+  {
+    std::uint64_t id;
+    std::size_t index;
+  };
+  std::size_t slotOf(std::uint64_t id) const
+  {
+    return static_cast<std::size_t>((id * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
+  }
+  std::size_t mask_ = 0;
+  std::vector<Slot> slots_;
+};
+
 /// Unites cell i with every cell of equal or coarser size touching it; the finer side of each
-/// neighbour pair always finds the coarser one, so all pairs are seen.
-void uniteNeighbours(const std::vector<Cell>& cells, std::size_t i, const std::unordered_map<std::uint64_t, std::size_t>& ids,
+/// neighbour pair always finds the coarser one, so all pairs are seen. An equal-size pair is seen
+/// from both sides, so equal sizes are looked up in the 13 offsets before (0, 0, 0) only.
+void uniteNeighbours(const std::vector<Cell>& cells, std::size_t i, const CellIndex& ids,
                      const std::vector<int>& depths, UnionFind* sets)
 {
   const Cell& cell = cells[i];
@@ -178,12 +372,12 @@ void uniteNeighbours(const std::vector<Cell>& cells, std::size_t i, const std::u
       continue;
     for (int depth : depths)
     {
-      if (depth > cell.depth)
-        continue;  // finer cells find this one themselves
-      const auto found = ids.find(ancestorId(index, cell.depth, depth));
-      if (found != ids.end())
+      if (depth > cell.depth || (depth == cell.depth && offset > 13))
+        continue;  // finer cells find this one themselves; the equal-size one finds it too
+      std::size_t found;
+      if (ids.find(ancestorId(index, cell.depth, depth), &found))
       {
-        sets->unite(i, found->second);
+        sets->unite(i, found);
         break;  // disjoint cells: only one can contain this position
       }
     }
@@ -203,6 +397,12 @@ public:
     for (const Cell& query : queries)
       counts.push_back(countUnder(other, query, rule));
     return counts;
+  }
+
+  std::vector<Cell> ratioContradicted(const octomap::OcTree& tree, const octomap::OcTree& other,
+                                      const BoundingBox* clip, const EvidenceRule& rule, double ratio) const override
+  {
+    return JointWalk(tree, other, clip, rule, ratio).run();
   }
 
   std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
@@ -231,12 +431,11 @@ public:
 
   std::vector<std::vector<std::size_t>> cluster(const std::vector<Cell>& cells, double /*resolution*/) const override
   {
-    std::unordered_map<std::uint64_t, std::size_t> ids;
-    ids.reserve(cells.size() * 2);
+    CellIndex ids(cells.size());
     std::vector<bool> has_depth(kMaxDepth + 1, false);
     for (std::size_t i = 0; i < cells.size(); ++i)
     {
-      ids.emplace(cells[i].id(), i);
+      ids.insert(cells[i].id(), i);
       has_depth[cells[i].depth] = true;
     }
     std::vector<int> depths;  // finest first: most cells sit there

@@ -31,12 +31,6 @@ void visitNode(const octomap::OcTree& tree, const octomap::OcTreeNode* node, con
 }
 }  // namespace
 
-std::uint64_t Cell::id() const
-{
-  return (static_cast<std::uint64_t>(depth) << 48) | (static_cast<std::uint64_t>(index[0]) << 32) |
-         (static_cast<std::uint64_t>(index[1]) << 16) | static_cast<std::uint64_t>(index[2]);
-}
-
 double Cell::size(double resolution) const
 {
   return resolution * static_cast<double>(1u << (kMaxDepth - depth));
@@ -50,23 +44,6 @@ BoundingBox Cell::box(double resolution) const
   for (int i = 0; i < 3; ++i)
     center[i] = (static_cast<double>(index[i] << shift) - kKeyOffset) * resolution + 0.5 * edge;
   return BoundingBox(center, { edge, edge, edge });
-}
-
-octomap::OcTreeKey Cell::minKey() const
-{
-  const unsigned shift = kMaxDepth - depth;
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(index[0] << shift),
-                            static_cast<octomap::key_type>(index[1] << shift),
-                            static_cast<octomap::key_type>(index[2] << shift));
-}
-
-Cell Cell::child(int pos) const
-{
-  Cell out = *this;
-  out.depth = depth + 1;
-  for (int i = 0; i < 3; ++i)
-    out.index[i] = (index[i] << 1) | ((pos >> i) & 1);
-  return out;
 }
 
 bool operator<(const Cell& a, const Cell& b)

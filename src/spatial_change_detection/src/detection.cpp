@@ -47,17 +47,7 @@ std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const o
                                     const octomap::OcTree& other, const BoundingBox* clip, double ratio,
                                     const DetectionConfig& config)
 {
-  const EvidenceRule rule = evidenceRule(config);
-  const std::vector<Cell> occupied = occupiedCells(tree, clip, rule);
-  const std::vector<OverlapCount> counts = algorithm.countOverlaps(occupied, other, rule);
-  std::vector<Cell> inconsistent;
-  for (std::size_t i = 0; i < occupied.size(); ++i)
-  {
-    const OverlapCount& count = counts[i];
-    // known == 0: the other tree never observed this space, so it is no evidence either way.
-    if (count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio)
-      inconsistent.push_back(occupied[i]);
-  }
+  const std::vector<Cell> inconsistent = algorithm.ratioContradicted(tree, other, clip, evidenceRule(config), ratio);
   // The ring only for the few cells the ratio test flags (most occupied cells agree).
   const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
   if (ring == 0)
@@ -132,6 +122,19 @@ bool validId(const std::string& id)
   return true;
 }
 }  // namespace
+
+std::vector<Cell> DetectionAlgorithm::ratioContradicted(const octomap::OcTree& tree, const octomap::OcTree& other,
+                                                        const BoundingBox* clip, const EvidenceRule& rule,
+                                                        double ratio) const
+{
+  const std::vector<Cell> occupied = occupiedCells(tree, clip, rule);
+  const std::vector<OverlapCount> counts = countOverlaps(occupied, other, rule);
+  std::vector<Cell> inconsistent;
+  for (std::size_t i = 0; i < occupied.size(); ++i)
+    if (contradicts(counts[i], ratio))
+      inconsistent.push_back(occupied[i]);
+  return inconsistent;
+}
 
 std::string toString(Kind kind)
 {

@@ -25,6 +25,13 @@ struct OverlapCount
   std::size_t occupied = 0;
 };
 
+/// The ratio test of SPEC §3: known leaves occupied in a fraction <= ratio (known == 0: the
+/// other tree never observed the space, no evidence either way).
+inline bool contradicts(const OverlapCount& count, double ratio)
+{
+  return count.known > 0 && static_cast<double>(count.occupied) / count.known <= ratio;
+}
+
 class DetectionAlgorithm
 {
 public:
@@ -43,6 +50,15 @@ public:
    * For each query cell: does a leaf of `other` that the tree classifies occupied overlap the
    * cell grown by ring_voxels (> 0) voxels on every side, but not the cell itself?
    */
+  /**
+   * The occupied cells of `tree` (Evidence::Occupied under `rule`, cut to `clip` if not null, as
+   * occupiedCells gives them) whose countOverlaps in `other` fails the ratio test
+   * (contradicts(count, ratio)), sorted. The default is exactly that composition; `fast`
+   * overrides it with one walk over both trees that gives the same cells.
+   */
+  virtual std::vector<Cell> ratioContradicted(const octomap::OcTree& tree, const octomap::OcTree& other,
+                                              const BoundingBox* clip, const EvidenceRule& rule, double ratio) const;
+
   virtual std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
                                            int ring_voxels) const = 0;
 

@@ -44,6 +44,30 @@ struct Cell
   Cell child(int pos) const;
 };
 
+// Inline: the traversals call these once per visited node.
+inline std::uint64_t Cell::id() const
+{
+  return (static_cast<std::uint64_t>(depth) << 48) | (static_cast<std::uint64_t>(index[0]) << 32) |
+         (static_cast<std::uint64_t>(index[1]) << 16) | static_cast<std::uint64_t>(index[2]);
+}
+
+inline octomap::OcTreeKey Cell::minKey() const
+{
+  const unsigned shift = kMaxDepth - depth;
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(index[0] << shift),
+                            static_cast<octomap::key_type>(index[1] << shift),
+                            static_cast<octomap::key_type>(index[2] << shift));
+}
+
+inline Cell Cell::child(int pos) const
+{
+  Cell out = *this;
+  out.depth = depth + 1;
+  for (int i = 0; i < 3; ++i)
+    out.index[i] = (index[i] << 1) | ((pos >> i) & 1);
+  return out;
+}
+
 /// Total order used for deterministic output: depth, then z, y, x index.
 bool operator<(const Cell& a, const Cell& b);
 bool operator==(const Cell& a, const Cell& b);
