@@ -6,7 +6,6 @@
 // smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
 #include <algorithm>
 #include <numeric>
-#include <unordered_map>
 
 #include "spatial_change_detection/algorithm.h"
 
@@ -95,14 +94,23 @@ public:
       root.depth = 0;
       visit(tree_.getRoot(), other_.getRoot(), 0, root);
     }
+    return take();
+  }
+
+  /// The cells found so far, sorted.
+  std::vector<Cell> take()
+  {
     std::sort(found_.begin(), found_.end());
     return std::move(found_);
   }
 
-private:
+  bool inClip(const Cell& cell) const { return !clip_ || cell.box(resolution_).overlaps(*clip_); }
+
+  /// The walk from `node` (on `cell`) down, with `peer` the node of `other` at depth `peer_depth`
+  /// on or around the cube.
   void visit(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
   {
-    if (clip_ && !cell.box(resolution_).overlaps(*clip_))
+    if (!inClip(cell))
       return;
     if (!tree_.nodeHasChildren(node))
     {
@@ -110,6 +118,8 @@ private:
       return;
     }
     const bool peer_is_leaf = !other_.nodeHasChildren(peer);
+    if (peer_is_leaf && !leafMayContradict(peer))
+      return;  // every cell below counts just this leaf, so none is contradicted
     for (unsigned pos = 0; pos < 8; ++pos)
     {
       if (!tree_.nodeChildExists(node, pos))
@@ -125,6 +135,16 @@ private:
       }
       // else: unknown in `other`, so every count below is 0 and nothing there is contradicted
     }
+  }
+
+private:
+
+  /// Whether a count of this one leaf of `other` ({1, 0}, {1, 1} or {0, 0}) can fail the ratio test.
+  bool leafMayContradict(const octomap::OcTreeNode* leaf) const
+  {
+    OverlapCount count;
+    countSubtree(other_, leaf, rule_, &count);
+    return contradicts(count, ratio_);
   }
 
   void leaf(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
@@ -160,6 +180,29 @@ private:
   std::vector<Cell> pieces_;  ///< scratch: one leaf cut to the clip box
   std::vector<Cell> found_;
 };
+
+/**
+ * Both directions' JointWalks in one: while both trees have inner nodes on a cube, each pair is
+ * visited once instead of once per direction; from the first leaf (or clip boundary) down, each
+ * walk goes on alone exactly as it would have from there.
+ */
+void visitBoth(const octomap::OcTree& target, const octomap::OcTree& model, const octomap::OcTreeNode* a,
+               const octomap::OcTreeNode* b, const Cell& cell, JointWalk* exceeding, JointWalk* missing)
+{
+  if (!exceeding->inClip(cell) || !missing->inClip(cell) || !target.nodeHasChildren(a) || !model.nodeHasChildren(b))
+  {
+    exceeding->visit(a, b, cell.depth, cell);
+    missing->visit(b, a, cell.depth, cell);
+    return;
+  }
+  for (unsigned pos = 0; pos < 8; ++pos)
+  {
+    // A child on one side only is unknown on the other: neither walk goes there.
+    if (target.nodeChildExists(a, pos) && model.nodeChildExists(b, pos))
+      visitBoth(target, model, target.getNodeChild(a, pos), model.getNodeChild(b, pos),
+                cell.child(static_cast<int>(pos)), exceeding, missing);
+  }
+}
 
 /// Inclusive ranges of finest-voxel keys per axis.
 struct KeyRange
@@ -348,6 +391,14 @@ private:
   std::vector<Slot> slots_;
 };
 
+/// Offset k = (dx + 1) + 3 (dy + 1) + 9 (dz + 1) as (dx, dy, dz); 26 - k is its opposite.
+constexpr std::array<std::array<int, 3>, 27> kOffsets = [] {
+  std::array<std::array<int, 3>, 27> table{};
+  for (int k = 0; k < 27; ++k)
+    table[k] = { { k % 3 - 1, k / 3 % 3 - 1, k / 9 - 1 } };
+  return table;
+}();
+
 /// Unites cell i with every cell of equal or coarser size touching it; the finer side of each
 /// neighbour pair always finds the coarser one, so all pairs are seen. An equal-size pair is seen
 /// from both sides, so equal sizes are looked up in the 13 offsets before (0, 0, 0) only.
@@ -362,9 +413,9 @@ void uniteNeighbours(const std::vector<Cell>& cells, std::size_t i, const CellIn
       continue;  // (0, 0, 0): the cell itself
     std::array<std::uint32_t, 3> index;
     bool inside = true;
-    for (int axis = 0, rest = offset; axis < 3; ++axis, rest /= 3)
+    for (int axis = 0; axis < 3; ++axis)
     {
-      const std::int64_t value = static_cast<std::int64_t>(cell.index[axis]) + rest % 3 - 1;
+      const std::int64_t value = static_cast<std::int64_t>(cell.index[axis]) + kOffsets[offset][axis];
       inside = inside && value >= 0 && value < limit;
       index[axis] = static_cast<std::uint32_t>(value);
     }
@@ -403,6 +454,22 @@ public:
                                       const BoundingBox* clip, const EvidenceRule& rule, double ratio) const override
   {
     return JointWalk(tree, other, clip, rule, ratio).run();
+  }
+
+  void ratioContradictedBoth(const octomap::OcTree& model, const octomap::OcTree& target, const BoundingBox* clip,
+                             const EvidenceRule& rule, double exceeding_ratio, double missing_ratio,
+                             std::vector<Cell>* exceeding, std::vector<Cell>* missing) const override
+  {
+    JointWalk exceeding_walk(target, model, clip, rule, exceeding_ratio);
+    JointWalk missing_walk(model, target, clip, rule, missing_ratio);
+    if (target.getRoot() && model.getRoot())
+    {
+      Cell root;
+      root.depth = 0;
+      visitBoth(target, model, target.getRoot(), model.getRoot(), root, &exceeding_walk, &missing_walk);
+    }
+    *exceeding = exceeding_walk.take();
+    *missing = missing_walk.take();
   }
 
   std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
@@ -451,14 +518,18 @@ public:
 private:
   static std::vector<std::vector<std::size_t>> groups(std::size_t n, UnionFind* sets)
   {
-    std::unordered_map<std::size_t, std::size_t> slot;
+    constexpr std::size_t kNone = ~std::size_t{ 0 };
+    std::vector<std::size_t> slot(n, kNone);  // group of each set root (roots are cell indices)
     std::vector<std::vector<std::size_t>> out;
     for (std::size_t i = 0; i < n; ++i)
     {
-      const auto inserted = slot.emplace(sets->find(i), out.size());
-      if (inserted.second)
+      std::size_t& group = slot[sets->find(i)];
+      if (group == kNone)
+      {
+        group = out.size();
         out.emplace_back();
-      out[inserted.first->second].push_back(i);
+      }
+      out[group].push_back(i);
     }
     return out;
   }

@@ -41,13 +41,11 @@ int toleranceVoxels(double tolerance_m, double resolution)
   return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
 }
 
-/// The occupied cells of `tree` (cut to the searchable box) that the other tree contradicts:
-/// the ratio test over the overlapping leaves, and no occupied leaf within the tolerance ring.
-std::vector<Cell> contradictedCells(const DetectionAlgorithm& algorithm, const octomap::OcTree& tree,
-                                    const octomap::OcTree& other, const BoundingBox* clip, double ratio,
-                                    const DetectionConfig& config)
+/// The cells of `inconsistent` (occupied cells of one tree that the ratio test flags against
+/// `other`) with no occupied leaf of `other` within the tolerance ring.
+std::vector<Cell> outsideTolerance(const DetectionAlgorithm& algorithm, std::vector<Cell> inconsistent,
+                                   const octomap::OcTree& other, const DetectionConfig& config)
 {
-  const std::vector<Cell> inconsistent = algorithm.ratioContradicted(tree, other, clip, evidenceRule(config), ratio);
   // The ring only for the few cells the ratio test flags (most occupied cells agree).
   const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
   if (ring == 0)
@@ -136,6 +134,15 @@ std::vector<Cell> DetectionAlgorithm::ratioContradicted(const octomap::OcTree& t
   return inconsistent;
 }
 
+void DetectionAlgorithm::ratioContradictedBoth(const octomap::OcTree& model, const octomap::OcTree& target,
+                                               const BoundingBox* clip, const EvidenceRule& rule,
+                                               double exceeding_ratio, double missing_ratio,
+                                               std::vector<Cell>* exceeding, std::vector<Cell>* missing) const
+{
+  *exceeding = ratioContradicted(target, model, clip, rule, exceeding_ratio);
+  *missing = ratioContradicted(model, target, clip, rule, missing_ratio);
+}
+
 std::string toString(Kind kind)
 {
   return kind == Kind::Missing ? "missing" : "exceeding";
@@ -179,8 +186,13 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
       aligned = resampleTree(target, result.registration.target_to_model, region);
   }
   const octomap::OcTree& compared = aligned ? *aligned : target;
-  const auto exceeding = contradictedCells(*algorithm, compared, model, clip, config.exceeding_ratio, config);
-  const auto missing = contradictedCells(*algorithm, model, compared, clip, config.missing_ratio, config);
+  // Occupied cells (cut to the searchable box) that the other tree contradicts: the ratio test
+  // over the overlapping leaves, then no occupied leaf within the tolerance ring.
+  std::vector<Cell> exceeding, missing;
+  algorithm->ratioContradictedBoth(model, compared, clip, evidenceRule(config), config.exceeding_ratio,
+                                   config.missing_ratio, &exceeding, &missing);
+  exceeding = outsideTolerance(*algorithm, std::move(exceeding), model, config);
+  missing = outsideTolerance(*algorithm, std::move(missing), compared, config);
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();

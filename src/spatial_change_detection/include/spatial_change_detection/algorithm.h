@@ -59,6 +59,13 @@ public:
   virtual std::vector<Cell> ratioContradicted(const octomap::OcTree& tree, const octomap::OcTree& other,
                                               const BoundingBox* clip, const EvidenceRule& rule, double ratio) const;
 
+  /// Both directions at once: exceeding = ratioContradicted(target, model, clip, rule,
+  /// exceeding_ratio), missing = ratioContradicted(model, target, clip, rule, missing_ratio).
+  virtual void ratioContradictedBoth(const octomap::OcTree& model, const octomap::OcTree& target,
+                                     const BoundingBox* clip, const EvidenceRule& rule, double exceeding_ratio,
+                                     double missing_ratio, std::vector<Cell>* exceeding,
+                                     std::vector<Cell>* missing) const;
+
   virtual std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
                                            int ring_voxels) const = 0;
 
