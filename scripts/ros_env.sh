@@ -5,3 +5,6 @@ set +u
 # shellcheck disable=SC1091
 source devel/setup.bash
 set -u
+# Everything these scripts start talks over loopback: naming it keeps them independent of whether
+# the machine's own hostname resolves (containers, chroots, fresh VMs often do not).
+export ROS_HOSTNAME=${ROS_HOSTNAME:-localhost}
