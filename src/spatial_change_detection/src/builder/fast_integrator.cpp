@@ -1,6 +1,7 @@
 #include "spatial_change_detection/builder/fast_integrator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -20,6 +21,8 @@ namespace
 // 64 Mi one-byte cells (x, y extents rounded up to powers of two): e.g. 10 x 10 x 5 m at 2 cm.
 // Scans spanning more use the (slower) hash map.
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
+// Rays a casting thread takes at a time: a few image rows at 640 px.
+constexpr std::size_t kRaysPerChunk = 2048;
 
 bool finite(const octomap::point3d& p)
 {
@@ -36,6 +39,16 @@ void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeK
 }
 }  // namespace
 
+/**
+ * One thread's list, alone on its cache line(s): threads push to their lists at the same time, and
+ * list headers side by side would bounce one cache line between the cores on every push.
+ */
+template <class T>
+struct alignas(64) PerThread
+{
+  T list;
+};
+
 /** Per-scan lists, kept between scans so a scan allocates (and page-faults) nothing new. */
 struct ScanBuffers
 {
@@ -49,8 +62,8 @@ struct ScanBuffers
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
   std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
-  std::vector<std::vector<std::int64_t>> free;   // per thread: mark indices of newly free voxels
-  std::vector<std::vector<std::uint64_t>> parts;  // per thread: sorted update codes
+  std::vector<PerThread<std::vector<std::int64_t>>> free;   // per thread: mark indices of newly free voxels
+  std::vector<PerThread<std::vector<std::uint64_t>>> parts;  // per thread: sorted update codes
   std::vector<std::uint64_t> codes, merged, scratch;
 
   void clear()
@@ -142,9 +155,14 @@ struct Scan
       }
   }
 
-  /** Casts rays[first], rays[first + stride], ...; appends the mark indices of newly free voxels. */
+  /**
+   * Casts rays[first, last); appends the mark indices of newly free voxels to *free_indices.
+   * Kept out of line so castAll's chunk loop does not change how the traversal compiles (its
+   * instruction count per scan, checked with callgrind, is the same as before the chunking).
+   */
   template <class Marks>
-  void cast(Marks& marks, std::size_t first, std::size_t stride, std::vector<std::int64_t>* free_indices) const
+  __attribute__((noinline)) void cast(Marks& marks, std::size_t first, std::size_t last,
+                                      std::vector<std::int64_t>* free_indices) const
   {
     GridStrides grid;
     marks.strides(grid.strides);
@@ -154,7 +172,7 @@ struct Scan
         free_indices->push_back(i);
     };
     const std::vector<Ray>& rays = buf.rays;
-    for (std::size_t r = first; r < rays.size(); r += stride)
+    for (std::size_t r = first; r < last; ++r)
     {
       const Ray& ray = rays[r];
       grid.end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
@@ -166,18 +184,35 @@ struct Scan
   }
 };
 
-/** Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks. */
+/**
+ * Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks.
+ * Threads take chunks of kRaysPerChunk consecutive rays (rays are in image order: a few image
+ * rows), so neighbouring rays, which cross mostly the same voxels, are cast by the same thread and
+ * the threads rarely write the same cache lines of the marks (interleaved rays did, all the time);
+ * taking chunks as they go balances long and short rays.
+ */
 template <class Marks>
 void castAll(const Scan& scan, Marks& marks, int n)
 {
-  std::vector<std::vector<std::int64_t>>& free = scan.buf.free;
+  auto& free = scan.buf.free;
   free.resize(n);
   for (auto& f : free)
-    f.clear();
+    f.list.clear();
+  const std::size_t num_rays = scan.buf.rays.size();
+  std::atomic<std::size_t> next{ 0 };
+  const auto work = [&](int t) {
+    while (true)
+    {
+      const std::size_t first = next.fetch_add(kRaysPerChunk, std::memory_order_relaxed);
+      if (first >= num_rays)
+        return;
+      scan.cast(marks, first, std::min(first + kRaysPerChunk, num_rays), &free[t].list);
+    }
+  };
   std::vector<std::thread> threads;
   for (int t = 1; t < n; ++t)
-    threads.emplace_back([&, t] { scan.cast(marks, t, n, &free[t]); });
-  scan.cast(marks, 0, n, &free[0]);
+    threads.emplace_back(work, t);
+  work(0);
   for (std::thread& t : threads)
     t.join();
 }
@@ -208,24 +243,26 @@ void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* sta
   const std::size_t n = buf.free.size();
   buf.parts.resize(n);
   std::vector<std::thread> threads;
-  std::vector<std::vector<std::uint64_t>> scratch(n > 1 ? n - 1 : 0);
+  std::vector<PerThread<std::vector<std::uint64_t>>> scratch(n > 1 ? n - 1 : 0);
   for (std::size_t t = 1; t < n; ++t)
   {
     if (parallel)
-      threads.emplace_back([&, t] { sortedCodes(buf.free[t], nullptr, marks, &buf.parts[t], &scratch[t - 1]); });
+      threads.emplace_back(
+          [&, t] { sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &scratch[t - 1].list); });
     else
-      sortedCodes(buf.free[t], nullptr, marks, &buf.parts[t], &buf.scratch);
+      sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &buf.scratch);
   }
-  sortedCodes(buf.free[0], &buf.occupied, marks, &buf.parts[0], &buf.scratch);
+  sortedCodes(buf.free[0].list, &buf.occupied, marks, &buf.parts[0].list, &buf.scratch);
   for (std::thread& t : threads)
     t.join();
   for (auto i : buf.touched)
     marks.clear(i);
-  buf.codes.swap(buf.parts[0]);
+  buf.codes.swap(buf.parts[0].list);
   for (std::size_t t = 1; t < n; ++t)
   {
-    buf.merged.resize(buf.codes.size() + buf.parts[t].size());
-    std::merge(buf.codes.begin(), buf.codes.end(), buf.parts[t].begin(), buf.parts[t].end(), buf.merged.begin());
+    const std::vector<std::uint64_t>& part = buf.parts[t].list;
+    buf.merged.resize(buf.codes.size() + part.size());
+    std::merge(buf.codes.begin(), buf.codes.end(), part.begin(), part.end(), buf.merged.begin());
     buf.codes.swap(buf.merged);
   }
   if (n > 1)  // two threads may have marked the same voxel free at the same moment (markFree)
