@@ -8,11 +8,10 @@ add_library(scd_builder
   src/builder/fast_integrator.cpp
   src/builder/integrator_config.cpp
   src/builder/morton_update.cpp
-  src/builder/octree_file.cpp
   src/builder/searchable_space.cpp
   src/builder/yaml_param_source.cpp
 )
-target_link_libraries(scd_builder ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
+target_link_libraries(scd_builder scd_core ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 install(TARGETS scd_builder
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,10 +1,13 @@
 #include "spatial_change_detection/octree_io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <octomap/AbstractOccupancyOcTree.h>
 #include <octomap/ColorOcTree.h>
@@ -268,11 +271,29 @@ std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::st
 
 bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error)
 {
-  const bool binary = path.size() >= 3 && path.compare(path.size() - 3, 3, ".bt") == 0;
-  const bool ok = binary ? tree.writeBinaryConst(path) : tree.write(path);
-  if (!ok)
-    setError(error, "cannot write '" + path + "'");
-  return ok;
+  auto endsWith = [&path](const char* suffix) {
+    const std::string s(suffix);
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  const bool binary = endsWith(".bt");
+  if (!binary && !endsWith(".ot"))
+  {
+    setError(error, "octree file '" + path + "' must end in .bt (binary) or .ot (full)");
+    return false;
+  }
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  bool ok = false;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    ok = out && (binary ? tree.writeBinaryConst(out) : tree.write(out));
+    out.close();
+    ok = ok && !out.fail();
+  }
+  if (ok && std::rename(tmp.c_str(), path.c_str()) == 0)
+    return true;
+  std::remove(tmp.c_str());
+  setError(error, "cannot write octree file '" + path + "'");
+  return false;
 }
 
 }  // namespace spatial_change_detection

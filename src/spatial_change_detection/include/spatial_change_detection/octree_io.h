@@ -55,10 +55,11 @@ std::unique_ptr<octomap::OcTree> toOcTree(std::unique_ptr<octomap::AbstractOcTre
 std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::string* error);
 
 /**
- * Writes a tree to a file: binary format if path ends in ".bt", full format otherwise.
- * @return false (and *error) if the file cannot be written.
+ * Writes a tree to a file, atomically (a temporary file beside it, then a rename: a reader sees the
+ * old file or the whole new one): binary format for ".bt", full format for ".ot".
+ * @return false (and *error) for another extension or if the file cannot be written.
  */
-bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error);
+bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error = nullptr);
 
 }  // namespace spatial_change_detection
 

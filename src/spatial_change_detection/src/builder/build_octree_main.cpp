@@ -10,7 +10,7 @@
 
 #include "spatial_change_detection/builder/bag_integration.h"
 #include "spatial_change_detection/builder/builder_params.h"
-#include "spatial_change_detection/builder/octree_file.h"
+#include "spatial_change_detection/octree_io.h"
 #include "spatial_change_detection/builder/searchable_space.h"
 
 namespace sb = spatial_change_detection::builder;
@@ -125,7 +125,7 @@ int run(const Args& a)
     std::cerr << "build_octree: WARNING: nothing integrated - check the topics and the tf chain from '"
               << a.source.frame_id << "'\n";
   std::string error;
-  if (!sb::saveOctree(*tree, a.out, &error))
+  if (!spatial_change_detection::writeOcTreeFile(*tree, a.out, &error))
     throw std::runtime_error(error);
   std::cerr << "build_octree: wrote " << a.out << "\n";
   return s.integrated ? 0 : 3;

@@ -4,7 +4,7 @@
 
 #include "spatial_change_detection/builder/cloud_conversion.h"
 #include "spatial_change_detection/builder/occupancy_markers.h"
-#include "spatial_change_detection/builder/octree_file.h"
+#include "spatial_change_detection/octree_io.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
 namespace spatial_change_detection
@@ -123,7 +123,7 @@ void OctreeBuilder::publishMaps()
 bool OctreeBuilder::saveToConfiguredPath()
 {
   std::string error;
-  if (!saveOctree(*tree_, config_.save_path, &error))
+  if (!writeOcTreeFile(*tree_, config_.save_path, &error))
   {
     ROS_ERROR("octree_builder: %s", error.c_str());
     return false;
@@ -137,7 +137,7 @@ bool OctreeBuilder::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
   // Read at call time, so `rosparam set ~save_path` picks the next file without a restart.
   const std::string path = pnh_.param("save_path", config_.save_path);
   std::string error;
-  res.success = saveOctree(*tree_, path, &error);
+  res.success = writeOcTreeFile(*tree_, path, &error);
   res.message = res.success ? path : error;
   if (res.success)
     ROS_INFO("octree_builder: saved %zu nodes (%zu clouds) to %s", tree_->size(), integrated_, path.c_str());

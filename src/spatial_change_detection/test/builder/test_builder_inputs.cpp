@@ -1,4 +1,5 @@
 // Inputs of the builder core: depth images, searchable-space files, parameters vs config/builder.yaml.
+#include <unistd.h>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -10,7 +11,7 @@
 
 #include "spatial_change_detection/builder/builder_params.h"
 #include "spatial_change_detection/builder/depth_to_points.h"
-#include "spatial_change_detection/builder/octree_file.h"
+#include "spatial_change_detection/octree_io.h"
 #include "spatial_change_detection/builder/searchable_space.h"
 
 namespace sb = spatial_change_detection::builder;
@@ -134,8 +135,10 @@ TEST(OctreeFile, SavesByExtensionAndRejectsOthers)
   octomap::OcTree tree(0.1);
   tree.updateNode(octomap::point3d(1, 2, 3), true);
   const std::string bt = testing::TempDir() + "t.bt", ot = testing::TempDir() + "t.ot";
-  ASSERT_TRUE(sb::saveOctree(tree, bt));
-  ASSERT_TRUE(sb::saveOctree(tree, ot));
+  ASSERT_TRUE(spatial_change_detection::writeOcTreeFile(tree, bt));
+  ASSERT_TRUE(spatial_change_detection::writeOcTreeFile(tree, ot));
+  // Written beside the target and renamed: nothing temporary is left behind.
+  EXPECT_FALSE(std::ifstream(bt + ".tmp." + std::to_string(::getpid())).good());
   octomap::OcTree back(0.1);
   ASSERT_TRUE(back.readBinary(bt));
   EXPECT_TRUE(back.isNodeOccupied(back.search(1, 2, 3)));
@@ -143,7 +146,7 @@ TEST(OctreeFile, SavesByExtensionAndRejectsOthers)
   ASSERT_NE(full, nullptr);
   EXPECT_EQ(full->getTreeType(), "OcTree");
   std::string error;
-  EXPECT_FALSE(sb::saveOctree(tree, testing::TempDir() + "t.pcd", &error));
+  EXPECT_FALSE(spatial_change_detection::writeOcTreeFile(tree, testing::TempDir() + "t.pcd", &error));
   EXPECT_NE(error.find(".bt"), std::string::npos);
-  EXPECT_FALSE(sb::saveOctree(tree, "/nonexistent/dir/t.bt", &error));
+  EXPECT_FALSE(spatial_change_detection::writeOcTreeFile(tree, "/nonexistent/dir/t.bt", &error));
 }
