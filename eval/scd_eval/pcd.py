@@ -1,4 +1,4 @@
-"""Minimal PCD v0.7 reader/writer (numpy): ascii, binary and binary_compressed (LZF) files.
+"""Minimal PCD v0.7 reader (numpy): ascii, binary and binary_compressed (LZF) files (writing: region_definition_tool.pcd).
 
 Enough for the prototype's inputs (merged simulated clouds) and the mOSD captures (organised,
 binary_compressed, fields label x y z rgba). Invalid points stay NaN.
@@ -97,15 +97,3 @@ def read_pcd(path):
     else:
         raise PcdError(f"{path}: unknown DATA mode {mode!r}")
     return fields, width, height
-
-
-def write_pcd_xyz(path, points):
-    """Write an (N, 3) float array as a binary PCD with fields x y z (float32)."""
-    pts = np.ascontiguousarray(np.asarray(points, dtype="<f4").reshape(-1, 3))
-    header = ("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\n"
-              "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-              f"WIDTH {len(pts)}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {len(pts)}\n"
-              "DATA binary\n")
-    with open(path, "wb") as f:
-        f.write(header.encode("ascii"))
-        f.write(pts.tobytes())

@@ -18,6 +18,10 @@ DETECT_FLAGS = {"exceeding_ratio": "--exceeding-ratio", "missing_ratio": "--miss
                 "volume_threshold_m3": "--volume-threshold"}
 
 
+#: where scenario_sim bags carry registered depth (OpenNI2 layout)
+DEPTH_TOPIC = "/camera/depth_registered/image_raw"
+
+
 class ToolError(RuntimeError):
     """A tool that is missing or failed; the message says which and shows its stderr."""
 
@@ -182,16 +186,27 @@ class Pipeline:
         return os.path.join(self.cache.produce("regions", key, make), "regions.yaml")
 
     def merged_pcd(self, bag, crop, leaf_m=0.01):
-        """Path of a PCD of all depth frames of a bag merged in the world frame (cropped)."""
-        from . import bag_cloud
-        from .pcd import write_pcd_xyz
-        src = os.path.dirname(os.path.abspath(__file__))
-        ident = tree_hash([os.path.join(src, "bag_cloud.py"), os.path.join(src, "pcd.py")])
+        """Path of a PCD of all depth frames of a bag merged in the world frame (cropped), by the
+        region tool's merge_clouds: the same merge an operator uses as a backdrop."""
+        import io
+
+        import numpy as np
+        from region_definition_tool import merge_clouds_main as merge_clouds
+        from region_definition_tool.pcd import write_pcd
+        src = os.path.dirname(os.path.abspath(merge_clouds.__file__))
+        ident = tree_hash(glob.glob(os.path.join(src, "*.py")))
         key = key_of(step="merge", tool=ident, bag=file_hash(bag), crop=crop, leaf=leaf_m)
 
         def make(d):
-            write_pcd_xyz(os.path.join(d, "cloud.pcd"),
-                          bag_cloud.merged_cloud(bag, leaf_m=leaf_m, crop=crop))
+            config = merge_clouds.MergeConfig(
+                bag=bag, output=os.path.join(d, "uncropped.pcd"), voxel_size_m=leaf_m,
+                pixel_stride=1, max_range_m=100.0, depth_topics=[DEPTH_TOPIC])
+            points = merge_clouds.merge(config, out=io.StringIO())
+            os.unlink(config.output)
+            if crop is not None:
+                lo, hi = np.asarray(crop[0]), np.asarray(crop[1])
+                points = points[np.all((points >= lo) & (points <= hi), axis=1)]
+            write_pcd(os.path.join(d, "cloud.pcd"), points)
 
         return os.path.join(self.cache.produce("merge", key, make), "cloud.pcd")
 
