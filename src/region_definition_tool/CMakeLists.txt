@@ -1,14 +1,11 @@
 cmake_minimum_required(VERSION 3.10)
 project(region_definition_tool)
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation sensor_msgs std_msgs
-  visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs sensor_msgs std_msgs visualization_msgs)
 
 catkin_python_setup()
-add_service_files(FILES FilePath.srv)
-generate_messages()
 
-catkin_package(CATKIN_DEPENDS geometry_msgs message_runtime sensor_msgs std_msgs visualization_msgs)
+catkin_package(CATKIN_DEPENDS geometry_msgs sensor_msgs std_msgs visualization_msgs)
 
 catkin_install_python(PROGRAMS nodes/region_tool nodes/searchable_space_tool scripts/merge_clouds
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -12,8 +12,6 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
-  <build_depend>message_generation</build_depend>
-  <exec_depend>message_runtime</exec_depend>
 
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
@@ -27,6 +25,7 @@
   <exec_depend>rospy</exec_depend>
   <exec_depend>tf2_py</exec_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>scd_msgs</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>

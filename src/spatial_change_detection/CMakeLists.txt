@@ -12,10 +12,10 @@ find_package(catkin REQUIRED COMPONENTS
   dynamic_reconfigure
   geometry_msgs
   message_filters
-  message_generation
   octomap_compat_msgs
   rosbag
   roscpp
+  scd_msgs
   sensor_msgs
   std_msgs
   std_srvs
@@ -27,16 +27,14 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-add_message_files(FILES Inconsistency.msg InconsistencyArray.msg)
-generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES scd_core scd_ros_conversions scd_builder scd_builder_ros
   CATKIN_DEPENDS
-    diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters message_runtime
-    octomap_compat_msgs rosbag roscpp sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
+    diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters
+    octomap_compat_msgs rosbag roscpp scd_msgs sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
   DEPENDS OCTOMAP
 )
 

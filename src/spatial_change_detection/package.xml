@@ -11,8 +11,6 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <build_depend>message_generation</build_depend>
-  <exec_depend>message_runtime</exec_depend>
 
   <depend>diagnostic_msgs</depend>
   <depend>dynamic_reconfigure</depend>
@@ -22,6 +20,7 @@
   <depend>octomap_compat_msgs</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>
+  <depend>scd_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>

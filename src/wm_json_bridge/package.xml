@@ -16,11 +16,12 @@
 
   <exec_depend>rospy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
-  <exec_depend>spatial_change_detection</exec_depend>
+  <exec_depend>scd_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-jsonschema</exec_depend>
 
+  <test_depend>geometry_msgs</test_depend>
   <test_depend>rostest</test_depend>
   <exec_depend>scenario_sim</exec_depend>
   <test_depend>python3-pytest</test_depend>

@@ -6,10 +6,10 @@ import unittest
 
 import rospy
 import rostest
+from scd_msgs.srv import FilePath
 import yaml
 
 from marker_driver import MarkerDriver, wait_for
-from region_definition_tool.srv import FilePath
 
 NS = "/region_tool"
 

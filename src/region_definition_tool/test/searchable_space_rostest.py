@@ -6,11 +6,11 @@ import unittest
 
 import rospy
 import rostest
-import yaml
+from scd_msgs.srv import FilePath
 from visualization_msgs.msg import Marker, MarkerArray
+import yaml
 
 from marker_driver import MarkerDriver, wait_for
-from region_definition_tool.srv import FilePath
 
 NS = "/searchable_space_tool"
 

@@ -8,7 +8,7 @@ import rospy
 import rostest
 from dynamic_reconfigure.client import Client
 from octomap_compat_msgs.msg import Octomap
-from spatial_change_detection.msg import Inconsistency, InconsistencyArray
+from scd_msgs.msg import Inconsistency, InconsistencyArray
 from std_msgs.msg import Float64
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))

@@ -7,7 +7,7 @@ import unittest
 import rospy
 import rostest
 from octomap_compat_msgs.msg import Octomap
-from spatial_change_detection.msg import Inconsistency, InconsistencyArray
+from scd_msgs.msg import Inconsistency, InconsistencyArray
 from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))

@@ -24,7 +24,7 @@ import rospkg
 import rospy
 import rostest
 from geometry_msgs.msg import Point
-from spatial_change_detection.msg import Inconsistency, InconsistencyArray
+from scd_msgs.msg import Inconsistency, InconsistencyArray
 from std_msgs.msg import String
 
 from wm_json_bridge.journal import read_journal

@@ -4,8 +4,7 @@ import os
 import threading
 
 import rospy
-
-from region_definition_tool.srv import FilePathResponse
+from scd_msgs.srv import FilePathResponse
 
 
 def param_vec3(name, default):

@@ -10,9 +10,9 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
+from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback
 
-from region_definition_tool.srv import FilePath
 
 from . import markers
 from .geometry import Box, GeometryError

@@ -18,7 +18,7 @@
 
 namespace spatial_change_detection
 {
-/// Same values as Inconsistency.msg's EXCEEDING / MISSING.
+/// Same values as scd_msgs/Inconsistency.msg's EXCEEDING / MISSING.
 enum class Kind
 {
   Exceeding = 0,  ///< occupied in the target, free in the model

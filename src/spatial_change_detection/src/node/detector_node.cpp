@@ -23,7 +23,7 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   const std::string error = node_config_.validate();
   if (!error.empty())
     throw std::invalid_argument(error);
-  inconsistencies_pub_ = pnh_.advertise<InconsistencyArray>("inconsistencies", 1, true);
+  inconsistencies_pub_ = pnh_.advertise<scd_msgs::InconsistencyArray>("inconsistencies", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time_s", 1);
   reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<DetectorConfig>>(reconfigure_mutex_, pnh_);

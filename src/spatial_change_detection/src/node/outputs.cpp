@@ -126,11 +126,11 @@ visualization_msgs::Marker searchableWire(const BoundingBox& box, const CycleInf
 }
 }  // namespace
 
-InconsistencyArray toMsg(const DetectionResult& result, const CycleInfo& info)
+scd_msgs::InconsistencyArray toMsg(const DetectionResult& result, const CycleInfo& info)
 {
-  InconsistencyArray msg;
+  scd_msgs::InconsistencyArray msg;
   msg.header = info.header;
-  msg.mode = info.regions_mode ? InconsistencyArray::MODE_REGIONS : InconsistencyArray::MODE_OCTREE;
+  msg.mode = info.regions_mode ? scd_msgs::InconsistencyArray::MODE_REGIONS : scd_msgs::InconsistencyArray::MODE_OCTREE;
   msg.model_id = info.model_id;
   msg.target_id = info.target_id;
   msg.exceeding_ratio = info.config.exceeding_ratio;
@@ -139,8 +139,8 @@ InconsistencyArray toMsg(const DetectionResult& result, const CycleInfo& info)
   msg.algorithm = toString(info.config.algorithm);
   for (const Cluster& c : result.clusters)
   {
-    Inconsistency item;
-    item.kind = c.kind == Kind::Exceeding ? Inconsistency::EXCEEDING : Inconsistency::MISSING;
+    scd_msgs::Inconsistency item;
+    item.kind = c.kind == Kind::Exceeding ? scd_msgs::Inconsistency::EXCEEDING : scd_msgs::Inconsistency::MISSING;
     item.center = point(c.center);
     item.volume = c.volume_m3;
     item.min = point(c.min);

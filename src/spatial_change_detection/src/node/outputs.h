@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <scd_msgs/InconsistencyArray.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "spatial_change_detection/InconsistencyArray.h"
 #include "spatial_change_detection/detection.h"
 
 namespace spatial_change_detection
@@ -22,7 +22,7 @@ struct CycleInfo
   DetectionConfig config;
 };
 
-InconsistencyArray toMsg(const DetectionResult& result, const CycleInfo& info);
+scd_msgs::InconsistencyArray toMsg(const DetectionResult& result, const CycleInfo& info);
 
 /**
  * Markers (all in info.header's frame), one namespace each: "cells" (CUBE_LISTs per cluster and

@@ -1,4 +1,4 @@
-"""ROS-free copies of spatial_change_detection/Inconsistency(Array) (the node converts)."""
+"""ROS-free copies of scd_msgs/Inconsistency(Array) (the node converts)."""
 
 import math
 from dataclasses import dataclass, field

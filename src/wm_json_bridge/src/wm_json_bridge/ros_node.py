@@ -6,7 +6,7 @@ The only module of the package that imports rospy or messages.
 import json
 
 import rospy
-from spatial_change_detection.msg import Inconsistency, InconsistencyArray
+from scd_msgs.msg import Inconsistency, InconsistencyArray
 from std_msgs.msg import String
 
 from .bridge import Bridge
