@@ -13,6 +13,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
+  <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
 
   <test_depend>rosunit</test_depend>

@@ -27,7 +27,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
-generate_dynamic_reconfigure_options(cfg/Detector.cfg)
+generate_dynamic_reconfigure_options(cfg/Detector.cfg cfg/OctreeBuilder.cfg)
 
 catkin_package(
   INCLUDE_DIRS include

@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 
 # ROS-free core: integrator, depth -> points, searchable-space file, parameters, octree files.
 add_library(scd_builder
+  src/builder/box_clear.cpp
   src/builder/builder_params.cpp
   src/builder/depth_to_points.cpp
   src/builder/fast_integrator.cpp
@@ -20,7 +21,9 @@ install(TARGETS scd_builder
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(scd_test_builder_core
+    test/builder/test_box_clear.cpp
     test/builder/test_fast_integrator.cpp
+    test/builder/test_integrator_changes.cpp
     test/builder/test_builder_inputs.cpp
     test/builder/test_morton_update.cpp
   )
@@ -36,13 +39,14 @@ target_link_libraries(bench_builder scd_builder)
 add_executable(octree_flips src/builder/bench/octree_flips.cpp)
 target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
 
-# ROS glue: PointCloud2 conversion and the node class (topics, tf filter, services).
+# ROS glue: PointCloud2 conversions and the node class (topics, tf filter, services, reconfigure).
 add_library(scd_builder_ros
+  src/builder/changed_cells_cloud.cpp
   src/builder/cloud_conversion.cpp
   src/builder/occupancy_markers.cpp
   src/builder/octree_builder.cpp
 )
-add_dependencies(scd_builder_ros ${catkin_EXPORTED_TARGETS})
+add_dependencies(scd_builder_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 target_link_libraries(scd_builder_ros scd_builder scd_ros_conversions ${catkin_LIBRARIES})
 
 add_executable(octree_builder_node src/builder/octree_builder_node.cpp)

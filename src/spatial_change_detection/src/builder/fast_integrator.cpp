@@ -319,9 +319,19 @@ void FastIntegrator::applySensorModel(octomap::OcTree& tree) const
   tree.setClampingThresMax(config_.sensor_model.clamp_max);
 }
 
-IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
-                                           octomap::OcTree& tree)
+void FastIntegrator::setSensorModel(const SensorModelConfig& model)
 {
+  IntegratorConfig next = config_;
+  next.sensor_model = model;
+  next.validate();
+  config_ = next;
+}
+
+IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
+                                           octomap::OcTree& tree, std::vector<CellChange>* changes)
+{
+  if (changes)
+    changes->clear();
   if (std::fabs(tree.getResolution() - config_.resolution_m) > 1e-9)
     throw std::invalid_argument("FastIntegrator: tree resolution " + std::to_string(tree.getResolution()) +
                                 " m differs from the configured " + std::to_string(config_.resolution_m) + " m");
@@ -382,7 +392,7 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     VoxelMarkMap map;  // not thread-safe: one thread
     runScan(scan, map, 1, &stats, &t);
   }
-  applySortedUpdates(tree, buffers_->codes);
+  applySortedUpdates(tree, buffers_->codes, changes);
   stats.update_ms = msSince(&t);
   return stats;
 }

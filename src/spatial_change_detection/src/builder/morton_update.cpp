@@ -31,12 +31,14 @@ constexpr unsigned kTreeDepth = 16;
 class BatchDescent
 {
 public:
-  explicit BatchDescent(octomap::OcTree& tree)
+  BatchDescent(octomap::OcTree& tree, std::vector<CellChange>* changes)
     : tree_(tree)
+    , changes_(changes)
     , hit_(tree.getProbHitLog())
     , miss_(tree.getProbMissLog())
     , clamp_min_(tree.getClampingThresMinLog())
     , clamp_max_(tree.getClampingThresMaxLog())
+    , occupied_(tree.getOccupancyThresLog())
   {
   }
 
@@ -48,7 +50,11 @@ public:
       const bool hit = (*b & 1) != 0;
       if (!created && isSaturated(node->getLogOdds(), b, e))
         return false;  // updateNode's early abort: a leaf at the bound in the update's direction
+      const bool was_occupied = node->getLogOdds() >= occupied_;
       tree_.updateNodeLogOdds(node, hit ? hit_ : miss_);
+      const bool is_occupied = node->getLogOdds() >= occupied_;
+      if (changes_ && (created || was_occupied != is_occupied))
+        changes_->push_back({ keyOfCode(*b), is_occupied });
       return true;
     }
     if (!tree_.nodeHasChildren(node) && !created && isSaturated(node->getLogOdds(), b, e))
@@ -97,7 +103,8 @@ private:
   }
 
   octomap::OcTree& tree_;
-  const float hit_, miss_, clamp_min_, clamp_max_;
+  std::vector<CellChange>* changes_;
+  const float hit_, miss_, clamp_min_, clamp_max_, occupied_;
 };
 }  // namespace
 
@@ -192,7 +199,8 @@ void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* sc
   splitSort(codes->data(), codes->data() + codes->size(), 3, scratch, &count);
 }
 
-void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes)
+void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,
+                        std::vector<CellChange>* changes)
 {
   if (codes.empty())
     return;
@@ -201,12 +209,14 @@ void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>&
   if (tree.getRoot() == nullptr)
   {
     // The root is protected in liboctomap; the first update through the public API creates it.
-    tree.updateNode(keyOfCode(*b), (*b & 1) != 0, false);
+    const octomap::OcTreeNode* first = tree.updateNode(keyOfCode(*b), (*b & 1) != 0, false);
+    if (changes)
+      changes->push_back({ keyOfCode(*b), tree.isNodeOccupied(first) });
     ++b;
     if (b == e)
       return;
   }
-  BatchDescent(tree).run(tree.getRoot(), 0, false, b, e);
+  BatchDescent(tree, changes).run(tree.getRoot(), 0, false, b, e);
 }
 
 }  // namespace builder

@@ -11,6 +11,8 @@
 
 #include <octomap/OcTree.h>
 
+#include "spatial_change_detection/builder/fast_integrator.h"
+
 namespace spatial_change_detection
 {
 namespace builder
@@ -34,9 +36,12 @@ void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* sc
  * direction are skipped, as in updateNode's early abort, and a subtree in which every update was
  * skipped is not re-evaluated or pruned either (the sequential calls would not touch it). The
  * resulting tree equals the sequential one.
- * @param codes sorted ascending, unique keys
+ * @param codes    sorted ascending, unique keys
+ * @param changes  if not null, receives every voxel that was unknown before or whose
+ *                 occupied/free classification flipped (appended, in code order)
  */
-void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes);
+void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,
+                        std::vector<CellChange>* changes = nullptr);
 
 }  // namespace builder
 }  // namespace spatial_change_detection

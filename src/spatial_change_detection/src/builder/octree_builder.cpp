@@ -1,7 +1,11 @@
 #include "spatial_change_detection/builder/octree_builder.h"
 
+#include <stdexcept>
+
 #include <octomap_compat_msgs/Octomap.h>
 
+#include "spatial_change_detection/builder/box_clear.h"
+#include "spatial_change_detection/builder/changed_cells_cloud.h"
 #include "spatial_change_detection/builder/cloud_conversion.h"
 #include "spatial_change_detection/builder/occupancy_markers.h"
 #include "spatial_change_detection/octree_io.h"
@@ -25,6 +29,20 @@ const char* reasonText(tf2_ros::filter_failure_reasons::FilterFailureReason why)
       return "no transform arrived in time (queue full)";
   }
 }
+
+SensorModelConfig toSensorModel(const OctreeBuilderConfig& c)
+{
+  return SensorModelConfig{ c.hit, c.miss, c.min, c.max, c.max_range };
+}
+
+void fromSensorModel(const SensorModelConfig& m, OctreeBuilderConfig* c)
+{
+  c->hit = m.prob_hit;
+  c->miss = m.prob_miss;
+  c->min = m.clamp_min;
+  c->max = m.clamp_max;
+  c->max_range = m.max_range_m;
+}
 }  // namespace
 
 OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const BuilderNodeConfig& config)
@@ -36,6 +54,7 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   , tf_filter_(cloud_sub_, tf_buffer_, config.frame_id, config.tf_queue_size, nh)
   , integrator_(config.integrator)
   , tree_(integrator_.makeTree())
+  , reconfigure_(ros::NodeHandle(pnh, "sensor_model"))  // names = the ~sensor_model/* rosparams
 {
   tf_filter_.registerCallback(&OctreeBuilder::onCloud, this);
   tf_filter_.registerFailureCallback(
@@ -45,8 +64,15 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   binary_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_binary", 1, true);
   full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+  changes_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("changed_cells", 5);
   save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
   reset_srv_ = pnh_.advertiseService("reset", &OctreeBuilder::onReset, this);
+  clear_box_srv_ = pnh_.advertiseService("clear_bbx", &OctreeBuilder::onClearBox, this);
+  // Public names, as octomap_server's: octomap_saver asks for "octomap_binary" / "octomap_full".
+  binary_srv_ = nh_.advertiseService("octomap_binary", &OctreeBuilder::onGetBinary, this);
+  full_srv_ = nh_.advertiseService("octomap_full", &OctreeBuilder::onGetFull, this);
+  // Calls back at once with the ~sensor_model/* rosparams, which readBuilderNodeConfig validated.
+  reconfigure_.setCallback([this](OctreeBuilderConfig& c, std::uint32_t level) { onReconfigure(c, level); });
   if (config_.publish_rate_hz > 0.)
     publish_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.publish_rate_hz), &OctreeBuilder::onPublishTimer, this);
   publishMaps();  // latched empty map: subscribers know the builder is up and its resolution
@@ -70,7 +96,12 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
   {
     cloudToPoints(*cloud, toPose(t.transform), &points_);
     const auto& o = t.transform.translation;
-    const IntegrationStats s = integrator_.integrate(points_, octomap::point3d(o.x, o.y, o.z), *tree_);
+    // Tracking costs a little per updated voxel: only while someone listens.
+    const bool track = changes_pub_.getNumSubscribers() > 0;
+    const IntegrationStats s =
+        integrator_.integrate(points_, octomap::point3d(o.x, o.y, o.z), *tree_, track ? &changes_ : nullptr);
+    if (track)
+      changes_pub_.publish(changedCellsCloud(changes_, *tree_, config_.frame_id, cloud->header.stamp));
     ++integrated_;
     dirty_ = true;
     last_stamp_ = cloud->header.stamp;
@@ -101,20 +132,24 @@ void OctreeBuilder::onPublishTimer(const ros::TimerEvent&)
     publishMaps();
 }
 
+bool OctreeBuilder::mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const
+{
+  msg->header.frame_id = config_.frame_id;
+  msg->header.stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  std::string error;
+  if (treeToMsg(*tree_, binary, msg, &error))
+    return true;
+  ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the %s map: %s", binary ? "binary" : "full", error.c_str());
+  return false;
+}
+
 void OctreeBuilder::publishMaps()
 {
   octomap_compat_msgs::Octomap msg;
-  msg.header.frame_id = config_.frame_id;
-  msg.header.stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
-  std::string error;
-  if (treeToMsg(*tree_, true, &msg, &error))
+  if (mapMessage(true, &msg))
     binary_pub_.publish(msg);
-  else
-    ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the binary map: %s", error.c_str());
-  if (treeToMsg(*tree_, false, &msg, &error))
+  if (mapMessage(false, &msg))
     full_pub_.publish(msg);
-  else
-    ROS_ERROR_THROTTLE(5.0, "octree_builder: cannot serialise the full map: %s", error.c_str());
   if (markers_pub_.getNumSubscribers() > 0)  // only build the cubes when RViz is watching
     markers_pub_.publish(occupiedCellMarkers(*tree_, config_.frame_id, msg.header.stamp));
   dirty_ = false;
@@ -154,6 +189,56 @@ bool OctreeBuilder::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response
   publishMaps();
   ROS_INFO("octree_builder: map reset");
   return true;
+}
+
+bool OctreeBuilder::onGetBinary(octomap_compat_msgs::GetOctomap::Request&,
+                                octomap_compat_msgs::GetOctomap::Response& res)
+{
+  return mapMessage(true, &res.map);
+}
+
+bool OctreeBuilder::onGetFull(octomap_compat_msgs::GetOctomap::Request&, octomap_compat_msgs::GetOctomap::Response& res)
+{
+  return mapMessage(false, &res.map);
+}
+
+bool OctreeBuilder::onClearBox(octomap_compat_msgs::BoundingBoxQuery::Request& req,
+                               octomap_compat_msgs::BoundingBoxQuery::Response&)
+{
+  const octomap::point3d lo(req.min.x, req.min.y, req.min.z), hi(req.max.x, req.max.y, req.max.z);
+  std::size_t removed = 0;
+  try
+  {
+    removed = clearBox(*tree_, lo, hi);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR_THROTTLE(5.0, "octree_builder: ~clear_bbx refused: %s", e.what());
+    // The response has no field for it; roscpp sends an exception's text to the caller.
+    throw std::invalid_argument(std::string("clear_bbx refused: ") + e.what());
+  }
+  dirty_ = true;
+  publishMaps();
+  ROS_INFO("octree_builder: ~clear_bbx [%.3f, %.3f, %.3f] .. [%.3f, %.3f, %.3f] m: %zu known voxels now unknown", lo.x(),
+           lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), removed);
+  return true;
+}
+
+void OctreeBuilder::onReconfigure(OctreeBuilderConfig& c, std::uint32_t)
+{
+  try
+  {
+    integrator_.setSensorModel(toSensorModel(c));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR("octree_builder: sensor model update refused, the old one stays: %s", e.what());
+    fromSensorModel(integrator_.config().sensor_model, &c);  // so the server reports the model in force
+    return;
+  }
+  integrator_.applySensorModel(*tree_);
+  config_.integrator.sensor_model = integrator_.config().sensor_model;
+  ROS_INFO("octree_builder: sensor model: %s", integrator_.config().toString().c_str());
 }
 
 }  // namespace builder

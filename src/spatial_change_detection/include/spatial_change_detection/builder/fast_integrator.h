@@ -50,6 +50,17 @@ struct IntegrationStats
   double update_ms = 0.;            ///< time spent updating the tree [ms]
 };
 
+/**
+ * A voxel whose occupancy state changed in one integrate() call: it was unknown before, or its
+ * occupied/free classification (OcTree::isNodeOccupied) flipped. octomap's change detection
+ * (OcTree::enableChangeDetection) counts the same voxels.
+ */
+struct CellChange
+{
+  octomap::OcTreeKey key;  ///< the max-depth voxel
+  bool occupied;           ///< its state after the update (false: free)
+};
+
 class VoxelMarkGrid;
 struct ScanBuffers;
 
@@ -67,16 +78,23 @@ public:
   std::unique_ptr<octomap::OcTree> makeTree() const;
   /** Sets the tree's hit/miss/clamping probabilities from the config. */
   void applySensorModel(octomap::OcTree& tree) const;
+  /**
+   * Replaces the sensor model for later scans (call applySensorModel on the tree too: hit, miss
+   * and clamping live in the tree, max_range here). Values already in the tree are kept.
+   * @throws std::invalid_argument (and keeps the old model) if the new one is invalid.
+   */
+  void setSensorModel(const SensorModelConfig& model);
 
   /**
    * Integrates one scan.
    * @param points_world  endpoints in the tree's frame [m]; non-finite points are skipped
    * @param origin        sensor origin in the same frame [m]
    * @param tree          must have the configured resolution; its own sensor model is used
+   * @param changes       if not null, cleared and filled with the voxels whose state changed
    * @throws std::invalid_argument on a resolution mismatch or a non-finite origin.
    */
   IntegrationStats integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
-                             octomap::OcTree& tree);
+                             octomap::OcTree& tree, std::vector<CellChange>* changes = nullptr);
 
   const IntegratorConfig& config() const { return config_; }
 

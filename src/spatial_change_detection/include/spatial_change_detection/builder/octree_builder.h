@@ -4,19 +4,28 @@
  *
  * Subscribes:  cloud_in (sensor_msgs/PointCloud2), through a tf2 message filter to ~frame_id
  * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz),
- *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed)
- * Services:    ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt),
- *              ~reset (std_srvs/Empty; clears the map)
+ *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed),
+ *              changed_cells (sensor_msgs/PointCloud2, after each cloud, while subscribed)
+ * Services:    octomap_binary, octomap_full (octomap_compat_msgs/GetOctomap = octomap_msgs/GetOctomap),
+ *              ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt),
+ *              ~reset (std_srvs/Empty; clears the map),
+ *              ~clear_bbx (octomap_compat_msgs/BoundingBoxQuery; the box becomes unknown)
+ * Reconfigure: ~sensor_model (cfg/OctreeBuilder.cfg: hit, miss, min, max, max_range)
  */
 #ifndef SPATIAL_CHANGE_DETECTION_BUILDER_OCTREE_BUILDER_H
 #define SPATIAL_CHANGE_DETECTION_BUILDER_OCTREE_BUILDER_H
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/subscriber.h>
 #include <octomap/OcTree.h>
+#include <octomap_compat_msgs/BoundingBoxQuery.h>
+#include <octomap_compat_msgs/GetOctomap.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -25,6 +34,7 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "spatial_change_detection/OctreeBuilderConfig.h"
 #include "spatial_change_detection/builder/builder_params.h"
 #include "spatial_change_detection/builder/fast_integrator.h"
 
@@ -51,8 +61,15 @@ private:
   void onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud, tf2_ros::filter_failure_reasons::FilterFailureReason why);
   void onPublishTimer(const ros::TimerEvent&);
   void publishMaps();
+  /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
+  bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
   bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onGetBinary(octomap_compat_msgs::GetOctomap::Request&, octomap_compat_msgs::GetOctomap::Response& res);
+  bool onGetFull(octomap_compat_msgs::GetOctomap::Request&, octomap_compat_msgs::GetOctomap::Response& res);
+  /** @throws std::invalid_argument on a bad box: roscpp hands its message to the caller. */
+  bool onClearBox(octomap_compat_msgs::BoundingBoxQuery::Request& req, octomap_compat_msgs::BoundingBoxQuery::Response&);
+  void onReconfigure(OctreeBuilderConfig& config, std::uint32_t level);
 
   BuilderNodeConfig config_;
   ros::NodeHandle nh_, pnh_;
@@ -62,9 +79,11 @@ private:
   tf2_ros::MessageFilter<sensor_msgs::PointCloud2> tf_filter_;
   FastIntegrator integrator_;
   std::unique_ptr<octomap::OcTree> tree_;
-  octomap::Pointcloud points_;  // reused between clouds
-  ros::Publisher binary_pub_, full_pub_, markers_pub_;
-  ros::ServiceServer save_srv_, reset_srv_;
+  octomap::Pointcloud points_;      // reused between clouds
+  std::vector<CellChange> changes_;  // likewise
+  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_;
+  ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
+  dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
   ros::Time last_stamp_;
   std::size_t dropped_ = 0, integrated_ = 0;
