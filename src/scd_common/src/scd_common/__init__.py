@@ -1,0 +1,1 @@
+"""ROS-free helpers shared by the workspace's Python packages (boxes, rotations, atomic writes, PCD)."""
