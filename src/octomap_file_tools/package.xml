@@ -12,6 +12,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>octomap_compat_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>scd_common</exec_depend>
 
   <test_depend>octomap</test_depend>
   <test_depend>python3-pytest</test_depend>

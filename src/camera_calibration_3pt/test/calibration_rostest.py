@@ -15,13 +15,14 @@ from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 
 from camera_calibration_3pt.files import CameraPoints, ToolPoints
-from camera_calibration_3pt.solver import Pose, matrix_to_quaternion, quaternion_to_matrix, rotation_angle_deg
+from camera_calibration_3pt.solver import Pose, rotation_angle_deg
+from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
 
 TIP_OFFSET = np.array([0.0, 0.0, 0.12])             # tool tip in ee_link (matches the .test)
-TRUE_EE_CAM = Pose((0.06, -0.03, 0.05), matrix_to_quaternion(quaternion_to_matrix((0.05, 0.2, -0.1, 0.97))))
+TRUE_EE_CAM = Pose((0.06, -0.03, 0.05), quaternion_from_matrix(matrix_from_quaternion((0.05, 0.2, -0.1, 0.97))))
 CAM_OPTICAL = Pose((0, 0, 0), (-0.5, 0.5, -0.5, 0.5))  # camera_link -> camera_depth_optical_frame
 PLANE = [np.array(p) for p in ([0.6, -0.2, 0.8], [0.95, -0.15, 0.8], [0.65, 0.15, 0.8])]
-DOWN = matrix_to_quaternion(np.diag([1.0, -1.0, -1.0]))  # tool z pointing at the floor
+DOWN = quaternion_from_matrix(np.diag([1.0, -1.0, -1.0]))  # tool z pointing at the floor
 
 
 def wait_for(predicate, timeout_s=15.0, what="condition"):
@@ -36,7 +37,7 @@ def wait_for(predicate, timeout_s=15.0, what="condition"):
 
 def compose(a: Pose, b: Pose) -> Pose:
     r = a.matrix() @ b.matrix()
-    return Pose(tuple(a.matrix() @ np.asarray(b.translation) + np.asarray(a.translation)), matrix_to_quaternion(r))
+    return Pose(tuple(a.matrix() @ np.asarray(b.translation) + np.asarray(a.translation)), quaternion_from_matrix(r))
 
 
 class SimulatedArm:
@@ -75,7 +76,7 @@ class SimulatedArm:
 
     def touch(self, point):
         """Put the tool tip on ``point`` [world]."""
-        r = quaternion_to_matrix(DOWN)
+        r = matrix_from_quaternion(DOWN)
         self.move_to(Pose(tuple(np.asarray(point) - r @ TIP_OFFSET), DOWN))
 
 

@@ -1,5 +1,8 @@
 """YAML files of the three phases: round trips, phase 3 CLI, clear errors."""
 import argparse
+import errno
+import os
+import stat
 
 import numpy as np
 import pytest
@@ -7,10 +10,11 @@ import yaml
 
 from camera_calibration_3pt.files import CameraPoints, Calibration, FileFormatError, ToolPoints
 from camera_calibration_3pt.phase3_main import run
-from camera_calibration_3pt.solver import Pose, matrix_to_quaternion, quaternion_to_matrix, rotation_angle_deg
+from camera_calibration_3pt.solver import Pose, rotation_angle_deg
+from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
 
-TRUE = Pose((0.05, -0.02, 0.08), matrix_to_quaternion(quaternion_to_matrix((0.1, -0.7, 0.2, 0.6))))
-ARM = Pose((0.4, 0.1, 1.2), matrix_to_quaternion(quaternion_to_matrix((0.0, 0.9, 0.1, 0.3))))
+TRUE = Pose((0.05, -0.02, 0.08), quaternion_from_matrix(matrix_from_quaternion((0.1, -0.7, 0.2, 0.6))))
+ARM = Pose((0.4, 0.1, 1.2), quaternion_from_matrix(matrix_from_quaternion((0.0, 0.9, 0.1, 0.3))))
 WORLD = [(0.5, -0.2, 0.8), (0.85, -0.18, 0.8), (0.55, 0.1, 0.8)]
 
 
@@ -42,6 +46,22 @@ def test_phase3_writes_a_calibration_that_loads_back(tmp_path):
     assert rotation_angle_deg(loaded.pose.matrix(), TRUE.matrix()) < 0.01
     raw = yaml.safe_load(open(out))
     assert raw["rms_residual_mm"] < 0.01 and len(raw["residuals_mm"]) == 3
+
+
+def test_failed_save_keeps_the_old_file_and_leaves_no_temporary(tmp_path, monkeypatch):
+    path = tmp_path / "tool.yaml"
+    ToolPoints(WORLD).save(str(path))
+    before = path.read_text()
+    assert stat.S_IMODE(path.stat().st_mode) == 0o644  # other users' nodes load it
+
+    def failing_replace(src, dst):
+        raise OSError(errno.EIO, "Input/output error")
+
+    monkeypatch.setattr(os, "replace", failing_replace)
+    with pytest.raises(FileFormatError, match="cannot write"):
+        ToolPoints(WORLD[:2] + [(0.0, 0.0, 0.0)]).save(str(path))
+    assert path.read_text() == before
+    assert os.listdir(tmp_path) == ["tool.yaml"]
 
 
 @pytest.mark.parametrize("content,message", [

@@ -2,19 +2,19 @@
 import numpy as np
 import pytest
 
-from camera_calibration_3pt.solver import (DegenerateError, Pose, check_point_spread, matrix_to_quaternion,
-                                           matrix_to_rpy, quaternion_to_matrix, rigid_transform,
+from camera_calibration_3pt.solver import (DegenerateError, Pose, check_point_spread, rigid_transform,
                                            rotation_angle_deg, solve_ee_to_camera)
+from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
 
 
 def random_rotation(rng):
     q = rng.normal(size=4)
-    return quaternion_to_matrix(q / np.linalg.norm(q))
+    return matrix_from_quaternion(q / np.linalg.norm(q))
 
 
 def random_pose(rng, reach_m=1.0):
     r = random_rotation(rng)
-    return Pose(tuple(rng.uniform(-reach_m, reach_m, 3)), matrix_to_quaternion(r))
+    return Pose(tuple(rng.uniform(-reach_m, reach_m, 3)), quaternion_from_matrix(r))
 
 
 def apply(pose, p):
@@ -30,7 +30,7 @@ def plane_points(rng, n):
 
 def simulate(rng, n, noise_m=0.0, moving_arm=True):
     """World points, arm poses at each click, and clicks in the camera frame for a true T_ee_cam."""
-    true = Pose(tuple(rng.uniform(-0.1, 0.1, 3)), matrix_to_quaternion(random_rotation(rng)))
+    true = Pose(tuple(rng.uniform(-0.1, 0.1, 3)), quaternion_from_matrix(random_rotation(rng)))
     world = plane_points(rng, n)
     first = random_pose(rng)
     ee_poses = [random_pose(rng) if moving_arm else first for _ in range(n)]
@@ -95,15 +95,3 @@ def test_rigid_transform_never_returns_a_reflection():
     mirrored = src * [1, 1, -1]
     rotation, _ = rigid_transform(src, mirrored)
     assert np.linalg.det(rotation) == pytest.approx(1.0)
-
-
-@pytest.mark.parametrize("seed", range(10))
-def test_quaternion_and_rpy_conversions_round_trip(seed):
-    r = random_rotation(np.random.default_rng(seed))
-    assert np.allclose(quaternion_to_matrix(matrix_to_quaternion(r)), r, atol=1e-9)
-    roll, pitch, yaw = matrix_to_rpy(r)
-    cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
-    rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-    ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
-    rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
-    assert np.allclose(rz @ ry @ rx, r, atol=1e-9)

@@ -119,6 +119,11 @@ def test_failed_write_leaves_old_file_and_no_temporary(fixtures, tmp_path, monke
     assert os.listdir(tmp_path) == ["map.bt"]
 
 
+def test_missing_directory_is_a_clear_octree_error(fixtures, tmp_path):
+    with pytest.raises(OctreeFileError, match="cannot write in"):
+        write_octree_file(str(tmp_path / "missing" / "map.bt"), read_octree_file(str(fixtures / "scene.bt")))
+
+
 def test_serialised_header_parses_back_to_the_same_tree(fixtures):
     tree = read_octree_file(str(fixtures / "scene.bt"))
     assert parse_octree_bytes(serialise_octree(tree)) == tree

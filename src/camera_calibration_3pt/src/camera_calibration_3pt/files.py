@@ -28,12 +28,13 @@ Phase 3, calibration (what publish_calibration loads)::
 from dataclasses import dataclass, field
 import math
 import os
-import tempfile
 from typing import List, Tuple
 
 import yaml
+from scd_common.atomic_io import write_atomic
+from scd_common.rotations import rpy_from_matrix
 
-from .solver import CalibrationResult, Pose, matrix_to_rpy
+from .solver import CalibrationResult, Pose
 
 
 class FileFormatError(ValueError):
@@ -67,10 +68,8 @@ def _write(path, data, header):
     directory = os.path.dirname(os.path.abspath(path))
     try:
         os.makedirs(directory, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp_", suffix=".yaml")
-        with os.fdopen(fd, "w", encoding="utf-8") as stream:
-            stream.write(header + yaml.safe_dump(data, default_flow_style=None, sort_keys=False))
-        os.replace(tmp, path)  # readers (publish_calibration polls) never see half a file
+        # Atomic: readers (publish_calibration polls) never see half a file, a crash keeps the old one.
+        write_atomic(path, header + yaml.safe_dump(data, default_flow_style=None, sort_keys=False))
     except OSError as err:
         raise FileFormatError(f"{path}: cannot write: {err.strerror}") from None
 
@@ -159,7 +158,7 @@ class Calibration:
         return cls(result.pose, parent_frame, child_frame, result.residuals_mm)
 
     def save(self, path):
-        rpy = matrix_to_rpy(self.pose.matrix())
+        rpy = rpy_from_matrix(self.pose.matrix())
         rms = math.sqrt(sum(r * r for r in self.residuals_mm) / len(self.residuals_mm)) if self.residuals_mm else 0.0
         data = {"parent_frame": self.parent_frame, "child_frame": self.child_frame,
                 **_pose_dict(self.pose), "rpy": [round(float(v), 6) for v in rpy],

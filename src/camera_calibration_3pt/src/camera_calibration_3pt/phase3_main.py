@@ -5,8 +5,10 @@
 import argparse
 import sys
 
+from scd_common.rotations import rpy_from_matrix
+
 from .files import CameraPoints, Calibration, FileFormatError, ToolPoints
-from .solver import DegenerateError, matrix_to_rpy, solve_ee_to_camera
+from .solver import DegenerateError, solve_ee_to_camera
 
 
 def parse_args(argv):
@@ -34,7 +36,7 @@ def run(args, out=sys.stdout) -> Calibration:
                                 args.min_point_distance_m, args.min_line_distance_m)
     calibration = Calibration.from_result(result, camera.ee_frame, camera.camera_frame)
     calibration.save(args.output)
-    rpy = matrix_to_rpy(result.pose.matrix())
+    rpy = rpy_from_matrix(result.pose.matrix())
     print(f"{camera.ee_frame} -> {camera.camera_frame}: translation {[round(v, 4) for v in result.pose.translation]} m,"
           f" rpy {[round(v, 4) for v in rpy]} rad", file=out)
     print("residuals [mm]: " + ", ".join(f"{r:.2f}" for r in result.residuals_mm)

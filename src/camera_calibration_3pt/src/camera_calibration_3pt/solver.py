@@ -8,6 +8,7 @@ import math
 from typing import Sequence, Tuple
 
 import numpy as np
+from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
 
 
 class DegenerateError(ValueError):
@@ -68,47 +69,6 @@ def rigid_transform(source, target) -> Tuple[np.ndarray, np.ndarray]:
     return rotation, mu_d - rotation @ mu_s
 
 
-def quaternion_to_matrix(q) -> np.ndarray:
-    """3x3 rotation of a quaternion (x, y, z, w); normalised first.
-
-    Raises:
-        ValueError: zero-length quaternion.
-    """
-    x, y, z, w = (float(v) for v in q)
-    n = math.sqrt(x * x + y * y + z * z + w * w)
-    if n == 0.0:
-        raise ValueError("zero-length quaternion")
-    x, y, z, w = x / n, y / n, z / n, w / n
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
-def matrix_to_quaternion(r) -> Tuple[float, float, float, float]:
-    """Quaternion (x, y, z, w) with w >= 0 of a rotation matrix (Shepperd's method)."""
-    r = np.asarray(r, dtype=float)
-    trace = np.trace(r)
-    if trace > 0:
-        s = 2.0 * math.sqrt(trace + 1.0)
-        q = ((r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s, 0.25 * s)
-    else:
-        i = int(np.argmax(np.diag(r)))
-        j, k = (i + 1) % 3, (i + 2) % 3
-        s = 2.0 * math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k])
-        q = [0.0, 0.0, 0.0, (r[k, j] - r[j, k]) / s]
-        q[i], q[j], q[k] = 0.25 * s, (r[j, i] + r[i, j]) / s, (r[k, i] + r[i, k]) / s
-    q = np.array(q)
-    q = q / np.linalg.norm(q)
-    return tuple(float(v) for v in (q if q[3] >= 0 else -q))
-
-
-def matrix_to_rpy(r) -> Tuple[float, float, float]:
-    """Fixed-axis roll, pitch, yaw [rad] (R = Rz(yaw) Ry(pitch) Rx(roll)), as tf uses."""
-    r = np.asarray(r, dtype=float)
-    pitch = math.asin(max(-1.0, min(1.0, -r[2, 0])))
-    return math.atan2(r[2, 1], r[2, 2]), pitch, math.atan2(r[1, 0], r[0, 0])
-
-
 def rotation_angle_deg(r_a, r_b) -> float:
     """Angle [deg] of the rotation taking ``r_a`` to ``r_b``."""
     cos = (np.trace(np.asarray(r_a).T @ np.asarray(r_b)) - 1.0) / 2.0
@@ -123,7 +83,7 @@ class Pose:
     rotation: Tuple[float, float, float, float]
 
     def matrix(self) -> np.ndarray:
-        return quaternion_to_matrix(self.rotation)
+        return matrix_from_quaternion(self.rotation)
 
     def inverse_apply(self, point) -> np.ndarray:
         """Coordinates in the child frame of ``point`` given in the parent frame."""
@@ -163,5 +123,5 @@ def solve_ee_to_camera(world_points: Sequence, ee_poses: Sequence[Pose], camera_
     cam = np.asarray(camera_points, dtype=float).reshape(-1, 3)
     rotation, translation = rigid_transform(cam, ee_points)
     residuals = np.linalg.norm(cam @ rotation.T + translation - ee_points, axis=1) * 1000.0
-    pose = Pose(tuple(float(v) for v in translation), matrix_to_quaternion(rotation))
+    pose = Pose(tuple(float(v) for v in translation), quaternion_from_matrix(rotation))
     return CalibrationResult(pose, tuple(float(r) for r in residuals))

@@ -4,12 +4,13 @@ A file is a text header (first line fixed, then `id`, `size`, `res` keywords, `#
 terminated by a `data` line) followed by the raw tree body that liboctomap wrote. The body is kept
 byte for byte; it is only walked to check that it is complete and matches the header's size.
 """
+import errno
 import math
 import os
-import tempfile
 from dataclasses import dataclass
 
 from octomap_file_tools.octree_format import OctreeFormatError, count_nodes
+from scd_common.atomic_io import write_atomic
 
 FULL_HEADER = "# Octomap OcTree file"
 BINARY_HEADER = "# Octomap OcTree binary file"
@@ -145,33 +146,17 @@ def write_octree_file(path: str, tree: Octree) -> None:
     """Write `tree` to `path` atomically: a reader sees the old file or the whole new one.
 
     :raises OctreeFileError: if the extension does not match the tree kind (.bt binary, .ot full)
-        or the directory is not writable.
+        or the directory is missing or not writable.
+    :raises OSError: if the disk is full or fails (the old file is then left as it was).
     """
     expected = ".bt" if tree.binary else ".ot"
     if os.path.splitext(path)[1].lower() != expected:
         raise OctreeFileError(f"{path}: a {'binary' if tree.binary else 'full'} tree must go to a {expected} file")
     directory = os.path.dirname(os.path.abspath(path))
     try:
-        fd, tmp_path = tempfile.mkstemp(prefix=".octree-", suffix=".tmp", dir=directory)
+        write_atomic(path, serialise_octree(tree))
     except OSError as err:
-        raise OctreeFileError(f"{path}: cannot write in {directory}: {err.strerror}") from err
-    try:
-        with os.fdopen(fd, "wb") as stream:
-            stream.write(serialise_octree(tree))
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(tmp_path, path)
-    except BaseException:
-        if os.path.exists(tmp_path):
-            os.unlink(tmp_path)
+        # A directory that cannot take the file is bad input; a full or failing disk stays an OSError.
+        if err.errno in (errno.ENOENT, errno.ENOTDIR, errno.EACCES, errno.EPERM, errno.EROFS):
+            raise OctreeFileError(f"{path}: cannot write in {directory}: {err.strerror}") from err
         raise
-    _fsync_directory(directory)
-
-
-def _fsync_directory(directory: str) -> None:
-    """Make the rename itself durable."""
-    fd = os.open(directory, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
