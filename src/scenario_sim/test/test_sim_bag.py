@@ -14,11 +14,11 @@ from geometry_msgs.msg import TransformStamped
 from scenario_sim.bag_writer import write_bag
 from scenario_sim.camera import pixel_rays
 from scenario_sim.cli import main
-from scenario_sim.geometry import make_transform, quaternion_to_matrix
 from scenario_sim.noise import DepthNoiseConfig
 from scenario_sim.scenario import Scenario, ScenarioConfig
 from scenario_sim.scene import load_scene
 from scenario_sim.trajectory import TrajectoryConfig
+from scd_common.rotations import make_transform, matrix_from_quaternion
 
 EXAMPLE_SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                              "config", "scenes", "one_rack.yaml")
@@ -66,7 +66,7 @@ def _tf_buffer(path):
 
 def _matrix(tf_msg):
     tr, q = tf_msg.transform.translation, tf_msg.transform.rotation
-    return make_transform(quaternion_to_matrix([q.x, q.y, q.z, q.w]), [tr.x, tr.y, tr.z])
+    return make_transform(matrix_from_quaternion([q.x, q.y, q.z, q.w]), [tr.x, tr.y, tr.z])
 
 
 def test_bag_has_the_openni2_topics_and_types(recording):

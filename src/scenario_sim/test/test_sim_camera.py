@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from scenario_sim.camera import CameraConfig, cast_rays, pixel_rays
-from scenario_sim.geometry import invert, look_at_optical, pose_to_transform
+from scenario_sim.geometry import look_at_optical, pose_to_transform
 from scenario_sim.noise import DepthNoiseConfig, apply_depth_noise, edge_mask, total_axial_sigma_m
 from scenario_sim.scene import Primitive
+from scd_common.rotations import invert_transform
 
 CAMERA_POSE = look_at_optical([0.0, 0.0, 1.0], [1.0, 0.0, 1.0])   # looking along world +x
 BOX_HALF = np.array([0.3, 0.5, 0.4])
@@ -72,7 +73,7 @@ def test_box_behind_camera_is_not_seen():
 
 def test_camera_inside_a_box_sees_nothing_of_it():
     cam = CameraConfig.for_resolution("qvga")
-    pose = invert(invert(CAMERA_POSE))
+    pose = invert_transform(invert_transform(CAMERA_POSE))
     hits = cast_rays([_box(x_m=0.1)], pose, pixel_rays(cam), cam)
     assert not np.isfinite(hits.depth_m).any()
 

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from scenario_sim.geometry import invert
 from scenario_sim.scenario import Scenario, ScenarioConfig
 from scenario_sim.scene import parse_scene
 from scenario_sim.trajectory import RobotFrames, TrajectoryConfig, make_trajectory
+from scd_common.rotations import invert_transform
 
 SCENE = parse_scene({"objects": [{"id": "r1", "type": "rack",
                                   "pose": {"position": [3.0, 1.0, 0.0], "rpy_deg": [0, 0, 40]}}]})
@@ -43,8 +43,8 @@ def test_arm_base_stays_still_and_aisle_base_moves_along_the_rack():
     arm = make_trajectory(TrajectoryConfig(kind="arm", duration_s=5), RACK, RobotFrames())
     assert np.allclose(arm[0].world_from_base, arm[-1].world_from_base)
     aisle = make_trajectory(TrajectoryConfig(kind="aisle"), RACK, RobotFrames())
-    travel = invert(RACK.pose) @ np.array([*aisle[-1].world_from_base[:3, 3], 1.0]) \
-        - invert(RACK.pose) @ np.array([*aisle[0].world_from_base[:3, 3], 1.0])
+    travel = invert_transform(RACK.pose) @ np.array([*aisle[-1].world_from_base[:3, 3], 1.0]) \
+        - invert_transform(RACK.pose) @ np.array([*aisle[0].world_from_base[:3, 3], 1.0])
     assert travel[0] == pytest.approx(2.0 + 2 * 1.0)     # rack length plus 1 m each side
     assert abs(travel[1]) < 1e-9
     assert aisle[-1].t_s == pytest.approx(4.0 / 0.3, abs=1 / 30)

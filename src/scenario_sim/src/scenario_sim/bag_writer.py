@@ -8,9 +8,8 @@ import rosbag
 import rospy
 from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import CameraInfo, Image
+from scd_common.rotations import quaternion_from_matrix
 from tf2_msgs.msg import TFMessage
-
-from .geometry import matrix_to_quaternion
 
 TOPICS = {
     "rgb": "/camera/rgb/image_raw",
@@ -37,7 +36,7 @@ def transform_msg(parent, child, t, stamp):
     msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, parent, child
     msg.transform.translation.x, msg.transform.translation.y, msg.transform.translation.z = \
         (float(v) for v in t[:3, 3])
-    q = matrix_to_quaternion(t[:3, :3])
+    q = quaternion_from_matrix(t[:3, :3])
     r = msg.transform.rotation
     r.x, r.y, r.z, r.w = (float(v) for v in q)
     return msg

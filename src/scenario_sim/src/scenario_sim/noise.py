@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .geometry import make_transform, rpy_to_matrix
+from scd_common.rotations import make_transform, matrix_from_rpy
 
 
 @dataclass
@@ -245,4 +245,4 @@ def sample_calibration_error(cfg, rng):
     """(4x4 offset, translation [m], rpy [deg]); the camera really is at nominal @ offset."""
     trans = rng.normal(0.0, cfg.translation_sigma_m, 3)
     rpy_deg = rng.normal(0.0, cfg.rotation_sigma_deg, 3)
-    return make_transform(rpy_to_matrix(*np.radians(rpy_deg)), trans), trans, rpy_deg
+    return make_transform(matrix_from_rpy(np.radians(rpy_deg)), trans), trans, rpy_deg

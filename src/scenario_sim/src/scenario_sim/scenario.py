@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .camera import CameraConfig, cast_rays, pixel_rays, recast_pixels
-from .geometry import invert, matrix_to_rpy
+from scd_common.rotations import invert_transform, rpy_from_matrix
 from .noise import (CalibrationErrorConfig, DepthNoiseConfig, apply_depth_noise, depth_to_mm,
                     fixed_depth_error, jitter_band, lateral_jitter, sample_calibration_error)
 from .trajectory import RobotFrames, TrajectoryConfig, make_trajectory
@@ -100,7 +100,7 @@ class Scenario:
             if o.type == "rack":
                 gt = o.ground_truth()["aabb"]
                 for c in (gt["min"], gt["max"]):
-                    xs.append((invert(rack.pose) @ np.array(c + [1.0]))[0])
+                    xs.append((invert_transform(rack.pose) @ np.array(c + [1.0]))[0])
         return min(xs) - 1.0, max(xs) + 1.0
 
     def nominal_world_from_optical(self, sample):
@@ -151,4 +151,4 @@ class Scenario:
 
 def calibration_rpy_deg(offset):
     """Roll, pitch, yaw [deg] of a calibration offset (for logs)."""
-    return np.degrees(matrix_to_rpy(offset[:3, :3]))
+    return np.degrees(rpy_from_matrix(offset[:3, :3]))

@@ -8,9 +8,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import yaml
+from scd_common.rotations import make_transform, matrix_from_rpy, rpy_from_matrix
 
 from . import catalog
-from .geometry import make_transform, matrix_to_rpy, pose_to_transform, rpy_to_matrix
+from .geometry import pose_to_transform
 
 TYPE_COLOURS = {
     "rack": (40, 90, 170), "small_box": (30, 110, 200), "pallet": (170, 130, 80),
@@ -78,14 +79,14 @@ class SceneObject:
 
     def ground_truth(self):
         """Dict for the ground-truth YAML: resolved pose, centre, size, world AABB [m]."""
-        corners = np.concatenate([_corners(p) for p in self.primitives])
+        pts = np.concatenate([corners(p) for p in self.primitives])
         centre = self.pose[:3, :3] @ np.array([0, 0, self.size_m[2] / 2]) + self.pose[:3, 3]
         return {
             "id": self.id, "type": self.type, "model": self.model,
             "pose": {"position": _floats(self.pose[:3, 3]),
-                     "rpy_deg": _floats(np.degrees(matrix_to_rpy(self.pose[:3, :3])))},
+                     "rpy_deg": _floats(np.degrees(rpy_from_matrix(self.pose[:3, :3])))},
             "center": _floats(centre), "size": _floats(self.size_m),
-            "aabb": {"min": _floats(corners.min(axis=0)), "max": _floats(corners.max(axis=0))},
+            "aabb": {"min": _floats(pts.min(axis=0)), "max": _floats(pts.max(axis=0))},
         }
 
 
@@ -118,7 +119,8 @@ def _floats(a):
     return [round(float(v), 6) + 0.0 for v in a]  # + 0.0 turns -0.0 into 0.0
 
 
-def _corners(prim):
+def corners(prim):
+    """(8, 3) world coordinates [m] of a primitive's box corners."""
     signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     local = signs * prim.half_extents_m
     return local @ prim.pose[:3, :3].T + prim.pose[:3, 3]
@@ -173,7 +175,7 @@ def _parse_object(entry, index, known):
     material = entry.get("material", "matte")
     if material not in ("matte", "metal"):
         raise SceneError(f"{where}: material must be 'matte' or 'metal'")
-    centre = pose @ make_transform(trans=[0, 0, size[2] / 2])
+    centre = pose @ make_transform(translation=[0, 0, size[2] / 2])
     prim = Primitive(oid, "", centre, size / 2, material, TYPE_COLOURS[otype])
     return SceneObject(oid, otype, model, size, pose, material, [prim])
 
@@ -226,18 +228,18 @@ def rack_surface_pose(rack, level, x_m, y_m, yaw_deg, where="object"):
     Raises SceneError for a level the rack does not have.
     """
     cfg = rack.rack
-    spin = make_transform(rpy_to_matrix(0, 0, np.radians(yaw_deg)))
+    spin = make_transform(matrix_from_rpy((0, 0, np.radians(yaw_deg))))
     if level == "slope":
         a = np.radians(cfg.slope_angle_deg)
         along = (y_m + cfg.depth_m / 2) / np.cos(a)
         origin = np.array([x_m, -cfg.depth_m / 2 + along * np.cos(a),
                            cfg.slope_height_m + along * np.sin(a)])
-        surface = make_transform(rpy_to_matrix(a, 0, 0), origin)
+        surface = make_transform(matrix_from_rpy((a, 0, 0)), origin)
     else:
         if not isinstance(level, int) or not 0 <= level < len(cfg.level_heights_m):
             raise SceneError(f"{where}: rack {rack.id} has levels 0..{len(cfg.level_heights_m) - 1}"
                              f" and 'slope', got {level!r}")
-        surface = make_transform(trans=[x_m, y_m, cfg.level_heights_m[level]])
+        surface = make_transform(translation=[x_m, y_m, cfg.level_heights_m[level]])
     return rack.pose @ surface @ spin
 
 
@@ -265,15 +267,15 @@ def _rack_primitives(rack):
     w = cfg.post_width_m
     for i, x in enumerate(np.linspace(-cfg.length_m / 2 + w / 2, cfg.length_m / 2 - w / 2, n_x)):
         for j, y in enumerate((-cfg.depth_m / 2 + w / 2, cfg.depth_m / 2 - w / 2)):
-            add(f"post_{i}_{j}", make_transform(trans=[x, y, cfg.height_m / 2]),
+            add(f"post_{i}_{j}", make_transform(translation=[x, y, cfg.height_m / 2]),
                 [w / 2, w / 2, cfg.height_m / 2])
     t = cfg.shelf_thickness_m
     for k, h in enumerate(cfg.level_heights_m):
-        add(f"shelf_{k}", make_transform(trans=[0, 0, h - t / 2]),
+        add(f"shelf_{k}", make_transform(translation=[0, 0, h - t / 2]),
             [cfg.length_m / 2, cfg.depth_m / 2, t / 2])
     a = np.radians(cfg.slope_angle_deg)
     run = cfg.depth_m / np.cos(a)
-    rot = rpy_to_matrix(a, 0, 0)
+    rot = matrix_from_rpy((a, 0, 0))
     front_top = np.array([0, -cfg.depth_m / 2, cfg.slope_height_m])
     centre = front_top + rot @ np.array([0, run / 2, -t / 2])
     add("slope", make_transform(rot, centre), [cfg.length_m / 2, run / 2, t / 2])
@@ -282,10 +284,10 @@ def _rack_primitives(rack):
 
 def _floor_primitive(objects, margin_m=6.0, thickness_m=0.05):
     """A floor slab (top at z = 0) under every object plus a margin, so aisles are covered."""
-    pts = np.concatenate([_corners(p) for o in objects for p in o.primitives]) \
+    pts = np.concatenate([corners(p) for o in objects for p in o.primitives]) \
         if objects else np.zeros((1, 3))
     lo, hi = pts[:, :2].min(axis=0) - margin_m, pts[:, :2].max(axis=0) + margin_m
     centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, -thickness_m / 2])
     half = np.array([(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2, thickness_m / 2])
-    return Primitive(FLOOR_ID, "", make_transform(trans=centre), half, "matte",
+    return Primitive(FLOOR_ID, "", make_transform(translation=centre), half, "matte",
                      TYPE_COLOURS["floor"])

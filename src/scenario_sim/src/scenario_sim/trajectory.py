@@ -8,8 +8,9 @@ The camera looks along ee_link's x axis (UR convention: x out of the tool flange
 from dataclasses import dataclass, field
 
 import numpy as np
+from scd_common.rotations import invert_transform, make_transform, matrix_from_rpy
 
-from .geometry import invert, look_at_optical, make_transform, rpy_to_matrix
+from .geometry import look_at_optical
 
 # camera_link (x fwd, z up) -> *_optical_frame (z fwd, x right, y down), as openni2_launch has.
 OPTICAL_FROM_LINK_RPY = (-np.pi / 2, 0.0, -np.pi / 2)
@@ -36,14 +37,14 @@ class RobotFrames:
     def static_transforms(self):
         """[(parent, child, 4x4)] of the fixed transforms."""
         c = self.camera
-        optical = make_transform(rpy_to_matrix(*OPTICAL_FROM_LINK_RPY))
+        optical = make_transform(matrix_from_rpy(OPTICAL_FROM_LINK_RPY))
         return [
-            (self.base, self.arm_base, make_transform(trans=[0, 0, self.arm_mount_height_m])),
-            (self.ee, f"{c}_link", make_transform(trans=self.camera_on_tool_m)),
-            (f"{c}_link", f"{c}_rgb_frame", make_transform(trans=[0, -0.045, 0])),
+            (self.base, self.arm_base, make_transform(translation=[0, 0, self.arm_mount_height_m])),
+            (self.ee, f"{c}_link", make_transform(translation=self.camera_on_tool_m)),
+            (f"{c}_link", f"{c}_rgb_frame", make_transform(translation=[0, -0.045, 0])),
             (f"{c}_rgb_frame", self.rgb_optical, optical),
             (f"{c}_link", f"{c}_depth_frame",
-             make_transform(trans=[0, -0.045 + self.depth_from_rgb_y_m, 0])),
+             make_transform(translation=[0, -0.045 + self.depth_from_rgb_y_m, 0])),
             (f"{c}_depth_frame", f"{c}_depth_optical_frame", optical),
         ]
 
@@ -114,7 +115,7 @@ def arm_sweep(cfg, rack, frames):
             # Look slightly inwards and at mid-shelf height so the rows overlap.
             targets.append([0.4 * x, 0.0, 0.5 * z + 0.35])
     cams, targets = np.array(cams), np.array(targets)
-    base_local = make_transform(rpy_to_matrix(0, 0, np.pi / 2), [0, front_y - 0.35, 0])
+    base_local = make_transform(matrix_from_rpy((0, 0, np.pi / 2)), [0, front_y - 0.35, 0])
     world_from_base = rack.pose @ base_local
     return _samples(cfg, duration, frames, world_from_base,
                     lambda s: rack.pose @ look_at_optical(_interpolate(cams, s),
@@ -135,7 +136,7 @@ def aisle_pass(cfg, rack, frames, x_extent_m=None):
 
     def world_from_base_at(s):
         x = x0 + (x1 - x0) * s
-        return rack.pose @ make_transform(trans=[x, y, 0])
+        return rack.pose @ make_transform(translation=[x, y, 0])
 
     def world_from_optical_at(s):
         base = world_from_base_at(s)
@@ -155,8 +156,8 @@ def _samples(cfg, duration, frames, world_from_base, world_from_optical_at):
     for k in range(n):
         s = k / (n - 1)
         wb = world_from_base(s) if callable(world_from_base) else world_from_base
-        world_from_ee = world_from_optical_at(s) @ invert(ee_from_optical)
-        arm_from_ee = invert(wb @ base_from_arm) @ world_from_ee
+        world_from_ee = world_from_optical_at(s) @ invert_transform(ee_from_optical)
+        arm_from_ee = invert_transform(wb @ base_from_arm) @ world_from_ee
         out.append(TrajectorySample(k / cfg.rate_hz, wb, arm_from_ee))
     return out
 
