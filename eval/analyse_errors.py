@@ -38,13 +38,13 @@ def box_distance(point, lo, hi):
 
 def rack_parts(scene_path):
     """[(part name, min, max)] world AABBs of the fixtures' primitives of a scene."""
-    from scenario_sim.scene import _corners, load_scene
+    from scenario_sim.scene import corners, load_scene
     parts = []
     for obj in load_scene(scene_path).objects:
         if obj.type != "rack":
             continue
         for prim in obj.primitives:
-            c = _corners(prim)
+            c = corners(prim)
             parts.append((f"{obj.id}/{prim.part}", c.min(axis=0), c.max(axis=0)))
     return parts
 
