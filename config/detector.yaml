@@ -6,6 +6,8 @@
 # --- Input --------------------------------------------------------------------------------------
 mode: octree                 # "octree": model_octomap vs target_octomap; "regions": regions vs target_octomap
 max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
+fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (map: mobile robot, world: fixed arm); regions and
+                             #       searchable files without frame_id are in it; "" = whatever frame the target has
 
 # --- Regions mode ---------------------------------------------------------------------------------
 regions_namespace: /regions  # parameter namespace holding {frame_id, regions: {id: {name, center, size, state}}}

@@ -35,5 +35,8 @@
   <test_depend>scenario_sim</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>libpcl-all-dev</test_depend>
+  <test_depend>python3-numpy</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>region_definition_tool</test_depend>
 </package>

@@ -6,6 +6,7 @@ add_library(scd_core
   src/algorithm_thesis.cpp
   src/bounding_box.cpp
   src/cell.cpp
+  src/cell_export.cpp
   src/clusters.cpp
   src/detection.cpp
   src/detection_config.cpp
@@ -32,6 +33,7 @@ target_link_libraries(scd_detect scd_core)
 
 # The node: mode:=octree|regions, see README.
 add_executable(detector_node
+  src/node/cells_cloud.cpp
   src/node/detector_main.cpp
   src/node/detector_node.cpp
   src/node/outputs.cpp
@@ -73,8 +75,15 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(scd_test_core scd_core)
 
+  # PCL's own readers check that the exported PLY/PCD files are what viewers read.
+  find_package(PCL REQUIRED COMPONENTS common io)
+  scd_add_gtest(scd_test_cell_export test/test_cell_export.cpp)
+  target_include_directories(scd_test_cell_export SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(scd_test_cell_export scd_core ${PCL_LIBRARIES})
+
   find_package(rostest REQUIRED)
   add_rostest(test/detector_octree.test DEPENDENCIES detector_node)
   add_rostest(test/detector_regions.test DEPENDENCIES detector_node)
   add_rostest(test/detector_searchable_params.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_cells_cloud.test DEPENDENCIES detector_node)
 endif()

@@ -83,7 +83,7 @@ bool parseRegionsYaml(const std::string& text, RegionSet* out, std::vector<std::
       errors->push_back("regions YAML needs a 'regions' map of {id: {name, center, size, state}}");
       return false;
     }
-    out->frame_id = root["frame_id"] ? root["frame_id"].as<std::string>() : "world";
+    out->frame_id = root["frame_id"] ? root["frame_id"].as<std::string>() : "";
     out->regions.clear();
     for (const auto& entry : root["regions"])
     {
@@ -134,7 +134,7 @@ bool parseSearchableYaml(const std::string& text, SearchableBox* out, std::strin
       *error = "searchable YAML needs min: [x, y, z] and max: [x, y, z] [m]";
       return false;
     }
-    out->frame_id = root["frame_id"] ? root["frame_id"].as<std::string>() : "world";
+    out->frame_id = root["frame_id"] ? root["frame_id"].as<std::string>() : "";
     out->box = BoundingBox::fromMinMax({ lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] });
     DetectionConfig check;
     check.searchable = *out;

@@ -16,7 +16,7 @@ namespace spatial_change_detection
 {
 struct RegionSet
 {
-  std::string frame_id = "world";
+  std::string frame_id;  ///< "" if the file names none (callers take their fixed frame)
   std::vector<Region> regions;  ///< sorted by id
 };
 
@@ -37,7 +37,8 @@ bool parseRegionsYaml(const std::string& text, RegionSet* out, std::vector<std::
 /// parseRegionsYaml on a file; false also if it cannot be read.
 bool loadRegionsFile(const std::string& path, RegionSet* out, std::vector<std::string>* errors);
 
-/// Parses searchable YAML text ({frame_id, min: [x,y,z], max: [x,y,z]}, min < max) [m].
+/// Parses searchable YAML text ({frame_id, min: [x,y,z], max: [x,y,z]}, min < max) [m];
+/// out->frame_id is "" if the text names none.
 bool parseSearchableYaml(const std::string& text, SearchableBox* out, std::string* error);
 bool loadSearchableFile(const std::string& path, SearchableBox* out, std::string* error);
 

@@ -26,6 +26,9 @@ struct NodeConfig
   std::string regions_namespace = "/regions";  ///< ~regions_namespace: where the regions params live
   double regions_check_period_s = 1.0;        ///< ~regions_check_period_s: param re-read period [s], > 0
   std::string searchable_file;                ///< ~searchable_file: searchable YAML loaded at start ("" = none)
+  /// ~fixed_frame: REP 105 fixed frame the octrees must arrive in ("map" on a mobile robot, "world"
+  /// for a fixed arm); regions and searchable files without frame_id are taken in it. "" = any.
+  std::string fixed_frame = "world";
 
   /// @return empty if valid, else what is wrong.
   std::string validate() const;
@@ -42,8 +45,9 @@ void setSearchable(const SearchableBox& box, DetectorConfig* dynamic);
 
 /**
  * Regions from a parameter tree as `rosparam load regions.yaml NS` leaves it:
- * {frame_id: world, regions: {id: {name, center, size, state}}}. Invalid regions are skipped with
- * a message each in *errors. @return false (and errors) if the tree has no `regions` struct.
+ * {frame_id: world, regions: {id: {name, center, size, state}}} (frame_id "" if it names none).
+ * Invalid regions are skipped with a message each in *errors.
+ * @return false (and errors) if the tree has no `regions` struct.
  */
 bool regionsFromParams(XmlRpc::XmlRpcValue& value, RegionSet* out, std::vector<std::string>* errors);
 

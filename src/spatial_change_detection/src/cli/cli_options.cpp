@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <map>
 
+#include "spatial_change_detection/cell_export.h"
+
 namespace spatial_change_detection
 {
 namespace
@@ -18,7 +20,7 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
 {
   const std::map<std::string, std::string*> paths = {
     { "--model", &o->model_path },         { "--target", &o->target_path }, { "--regions", &o->regions_path },
-    { "--searchable", &o->searchable_path }, { "--json", &o->json_path },
+    { "--searchable", &o->searchable_path }, { "--json", &o->json_path }, { "--frame", &o->frame_id },
   };
   const std::map<std::string, double*> numbers = {
     { "--exceeding-ratio", &o->config.exceeding_ratio },
@@ -40,6 +42,14 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     if (parseDouble(value, numbers.at(flag)))
       return true;
     *error = flag + " needs a number, got '" + value + "'";
+    return false;
+  }
+  if (flag == "--export")
+  {
+    o->export_paths.push_back(value);
+    if (isCellExportPath(value))
+      return true;
+    *error = "--export needs a .ply or .pcd file, got '" + value + "'";
     return false;
   }
   if (flag == "--semantics")
@@ -104,6 +114,8 @@ bool checkModes(const CliOptions& o, std::string* error)
 {
   if (o.json_path.empty())
     *error = "--json out.json is required";
+  else if (o.frame_id.find_first_of(" \t\n") != std::string::npos)
+    *error = "--frame needs a frame name without spaces, got '" + o.frame_id + "'";
   else if (o.regions_path.empty() && (o.model_path.empty() || o.target_path.empty()))
     *error = "octree mode needs --model and --target (or give --regions for regions mode)";
   else if (!o.regions_path.empty() && o.model_path.empty() == o.target_path.empty())
@@ -143,7 +155,8 @@ std::string cliUsage()
          "              [--min-extent 0.05] [--min-cells 15] [--volume-threshold 0]\n"
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
-         "              [--center extent|cells] [--algorithm fast|thesis] [--repeat 1] --json out.json\n"
+         "              [--center extent|cells] [--algorithm fast|thesis] [--repeat 1]\n"
+         "              [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
          "volume, off by default); --min-extent in m and --min-cells (the object-sized filter); --tolerance in m.\n"
@@ -153,6 +166,9 @@ std::string cliUsage()
          "ratios 0, no registration, cell-mean centres); --registration-max-shift in m (0 = none);\n"
          "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"
          "later flags override single values. --repeat N reports the median cycle time.\n"
+         "--frame: the frame of the octree files (they carry none); default: the frame_id of the\n"
+         "regions/searchable YAML, else world; a YAML file in another frame is an error.\n"
+         "--export (repeatable): every inconsistent cell centre with kind and cluster, ASCII PLY or PCD.\n"
          "Exit status: 0 done, 1 bad input (file, tree, regions, resolution), 2 usage error.\n";
 }
 

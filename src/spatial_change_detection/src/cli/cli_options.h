@@ -3,6 +3,7 @@
 #define SPATIAL_CHANGE_DETECTION_CLI_OPTIONS_H
 
 #include <string>
+#include <vector>
 
 #include "spatial_change_detection/detection_config.h"
 
@@ -15,6 +16,8 @@ struct CliOptions
   std::string regions_path;     ///< --regions: regions mode
   std::string searchable_path;  ///< --searchable
   std::string json_path;        ///< --json (required)
+  std::vector<std::string> export_paths;  ///< --export (repeatable): inconsistent cells as .ply or .pcd
+  std::string frame_id;         ///< --frame: frame of the octree files ("" = from the YAML inputs, else world)
   int repeat = 1;               ///< --repeat: run N times, report the median time
   DetectionConfig config;
   bool help = false;

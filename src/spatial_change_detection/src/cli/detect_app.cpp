@@ -3,9 +3,11 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "result_json.h"
+#include "spatial_change_detection/cell_export.h"
 #include "spatial_change_detection/octree_io.h"
 #include "spatial_change_detection/regions_io.h"
 
@@ -30,8 +32,34 @@ bool loadTree(const std::string& path, std::unique_ptr<octomap::OcTree>* tree, s
   return static_cast<bool>(*tree);
 }
 
+/// The frame is whatever --frame and the YAML inputs name (octree files carry none); they must agree.
+bool resolveFrame(const CliOptions& o, const std::string& regions_frame, const std::string& searchable_frame,
+                  RunReport* report, std::ostream& err)
+{
+  const std::vector<std::pair<std::string, std::string>> named = {
+    { "--frame", o.frame_id }, { "regions file", regions_frame }, { "searchable file", searchable_frame }
+  };
+  std::string frame, source;
+  for (const auto& entry : named)
+  {
+    if (entry.second.empty())
+      continue;
+    if (!frame.empty() && entry.second != frame)
+    {
+      err << "detect: frame mismatch: " << source << " in '" << frame << "', " << entry.first << " in '"
+          << entry.second << "' (inputs are not transformed)\n";
+      return false;
+    }
+    frame = entry.second;
+    source = entry.first;
+  }
+  report->frame_id = frame.empty() ? "world" : frame;
+  return true;
+}
+
 bool loadInputs(const CliOptions& o, RunReport* report, Inputs* in, std::ostream& err)
 {
+  std::string searchable_frame;
   if (!o.searchable_path.empty())
   {
     SearchableBox box;
@@ -42,6 +70,7 @@ bool loadInputs(const CliOptions& o, RunReport* report, Inputs* in, std::ostream
       return false;
     }
     report->config.searchable = box;
+    searchable_frame = box.frame_id;
   }
   if (!o.regions_path.empty())
   {
@@ -51,10 +80,29 @@ bool loadInputs(const CliOptions& o, RunReport* report, Inputs* in, std::ostream
       err << "detect: " << o.regions_path << ": " << e << "\n";
     if (!ok || !errors.empty())
       return false;  // offline runs are strict: a bad region would silently change the answer
-    report->frame_id = in->regions.frame_id;
-    return loadTree(o.target_path.empty() ? o.model_path : o.target_path, &in->target, err);
   }
+  if (!resolveFrame(o, in->regions.frame_id, searchable_frame, report, err))
+    return false;
+  if (!o.regions_path.empty())
+    return loadTree(o.target_path.empty() ? o.model_path : o.target_path, &in->target, err);
   return loadTree(o.model_path, &in->model, err) && loadTree(o.target_path, &in->target, err);
+}
+
+bool writeExports(const CliOptions& o, const RunReport& report, std::ostream& err)
+{
+  if (o.export_paths.empty())
+    return true;
+  const std::vector<CellPoint> points = inconsistentCellPoints(report.result, report.resolution_m);
+  for (const std::string& path : o.export_paths)
+  {
+    std::string error;
+    if (!writeCellsFile(path, points, report.frame_id, &error))
+    {
+      err << "detect: " << error << "\n";
+      return false;
+    }
+  }
+  return true;
 }
 
 RunReport makeReport(const CliOptions& o)
@@ -73,7 +121,6 @@ RunReport makeReport(const CliOptions& o)
   report.regions_path = o.regions_path;
   report.searchable_path = o.searchable_path;
   report.config = o.config;
-  report.frame_id = "world";
   return report;
 }
 }  // namespace
@@ -105,7 +152,7 @@ int runDetect(const CliOptions& o, std::ostream& err)
     err << "detect: cannot write '" << o.json_path << "'\n";
     return 1;
   }
-  return 0;
+  return writeExports(o, report, err) ? 0 : 1;
 }
 
 }  // namespace spatial_change_detection

@@ -6,6 +6,7 @@
 
 #include <std_msgs/Float64.h>
 
+#include "cells_cloud.h"
 #include "outputs.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
@@ -26,6 +27,9 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   inconsistencies_pub_ = pnh_.advertise<scd_msgs::InconsistencyArray>("inconsistencies", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time_s", 1);
+  cells_pub_ = pnh_.advertise<sensor_msgs::PointCloud2>(
+      "inconsistent_cells", 1, [this](const ros::SingleSubscriberPublisher& s) { cellsSubscribed(s); },
+      ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
   reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<DetectorConfig>>(reconfigure_mutex_, pnh_);
   applySearchableFile();
   reconfigure_server_->setCallback([this](DetectorConfig& c, uint32_t level) { reconfigure(c, level); });
@@ -47,11 +51,13 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                "occupied/known < missing_ratio, so never; set e.g. 0.2");
   }
   tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / node_config_.max_rate_hz), &DetectorNode::tick, this);
-  ROS_INFO("detector_node: mode %s, max_rate_hz %.2f, regions_namespace %s, algorithm %s, exceeding_ratio %.3f, "
+  ROS_INFO("detector_node: mode %s, fixed_frame '%s', max_rate_hz %.2f, regions_namespace %s, algorithm %s, "
+           "exceeding_ratio %.3f, "
            "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_cells %d, tolerance_m %.3f, "
            "free_max_probability %.3f, "
            "occupied_min_probability %.3f, searchable %s",
-           node_config_.mode.c_str(), node_config_.max_rate_hz, node_config_.regions_namespace.c_str(),
+           node_config_.mode.c_str(), node_config_.fixed_frame.c_str(), node_config_.max_rate_hz,
+           node_config_.regions_namespace.c_str(),
            toString(config_.algorithm).c_str(), config_.exceeding_ratio, config_.missing_ratio,
            config_.volume_threshold_m3, config_.min_extent_m, config_.min_cells, config_.tolerance_m,
            config_.free_max_probability,
@@ -171,12 +177,14 @@ bool DetectorNode::inputsUsable()
   std::string problem;
   if (target_.tree->size() == 0)
     problem = "target octree is empty";
+  else if (!node_config_.fixed_frame.empty() && frame != node_config_.fixed_frame)
+    problem = "target octree in '" + frame + "', ~fixed_frame is '" + node_config_.fixed_frame + "'";
   else if (!regions_mode && model_.tree->size() == 0)
     problem = "model octree is empty";
   else if (!regions_mode && model_.header.frame_id != frame)
     problem = "frame mismatch: model in '" + model_.header.frame_id + "', target in '" + frame + "'";
-  else if (regions_mode && regions_.frame_id != frame)
-    problem = "frame mismatch: regions in '" + regions_.frame_id + "', target in '" + frame + "'";
+  else if (regions_mode && regionsFrame(frame) != frame)
+    problem = "frame mismatch: regions in '" + regionsFrame(frame) + "', target in '" + frame + "'";
   else if (config_.searchable && !searchable_frame_.empty() && searchable_frame_ != frame)
     problem = "frame mismatch: searchable box in '" + searchable_frame_ + "', target in '" + frame + "'";
   if (problem.empty())
@@ -205,10 +213,35 @@ void DetectorNode::runCycle()
   info.config = config_;
   inconsistencies_pub_.publish(toMsg(result, info));
   markers_pub_.publish(makeMarkers(result, info, regions_mode ? regions_.regions : std::vector<Region>{}));
+  cells_ = inconsistentCellPoints(result, info.resolution_m);
+  cells_header_ = info.header;
+  cells_unsent_ = true;
+  if (cells_pub_.getNumSubscribers() > 0)
+    publishCells();
   std_msgs::Float64 cycle;
   cycle.data = result.timing.total_s;
   cycle_time_pub_.publish(cycle);
   ROS_DEBUG("detection: %zu clusters in %.4f s", result.clusters.size(), result.timing.total_s);
+}
+
+std::string DetectorNode::regionsFrame(const std::string& target_frame) const
+{
+  if (!regions_.frame_id.empty())
+    return regions_.frame_id;
+  return node_config_.fixed_frame.empty() ? target_frame : node_config_.fixed_frame;
+}
+
+void DetectorNode::publishCells()
+{
+  cells_pub_.publish(toCloud(cells_, cells_header_));
+  cells_unsent_ = false;
+}
+
+void DetectorNode::cellsSubscribed(const ros::SingleSubscriberPublisher& /*subscriber*/)
+{
+  // Cycles without listeners skipped the cloud: the latched one is stale, so send the current one.
+  if (cells_unsent_)
+    publishCells();
 }
 
 }  // namespace spatial_change_detection

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <boost/thread/recursive_mutex.hpp>
 #include <dynamic_reconfigure/server.h>
@@ -14,6 +15,7 @@
 #include <std_srvs/Trigger.h>
 
 #include "spatial_change_detection/DetectorConfig.h"
+#include "spatial_change_detection/cell_export.h"
 #include "spatial_change_detection/detection.h"
 #include "spatial_change_detection/regions_io.h"
 #include "spatial_change_detection/ros_params.h"
@@ -43,6 +45,9 @@ private:
   void tick(const ros::WallTimerEvent& event);
   bool inputsUsable();
   void runCycle();
+  void publishCells();
+  void cellsSubscribed(const ros::SingleSubscriberPublisher& subscriber);
+  std::string regionsFrame(const std::string& target_frame) const;
   void applySearchableFile();
 
   ros::NodeHandle nh_, pnh_;
@@ -53,7 +58,7 @@ private:
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<DetectorConfig>> reconfigure_server_;
   ros::Subscriber model_sub_, target_sub_;
-  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_;
+  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_;
   ros::ServiceServer reload_srv_;
   ros::WallTimer tick_timer_, regions_timer_;
   TreeInput model_, target_;
@@ -61,6 +66,10 @@ private:
   std::string regions_xml_;        ///< last seen regions params, to notice changes
   std::string searchable_frame_;   ///< frame of a searchable box loaded from file ("" = target frame)
   bool dirty_ = false;             ///< inputs or settings changed since the last cycle
+  // The last cycle's cells; the cloud is only built while someone listens (cells_unsent_ until then).
+  std::vector<CellPoint> cells_;
+  std_msgs::Header cells_header_;
+  bool cells_unsent_ = false;
 };
 
 }  // namespace spatial_change_detection

@@ -68,6 +68,7 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("regions_namespace", config.regions_namespace, config.regions_namespace);
   pnh.param("regions_check_period_s", config.regions_check_period_s, config.regions_check_period_s);
   pnh.param("searchable_file", config.searchable_file, config.searchable_file);
+  pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
   return config;
 }
 
@@ -118,7 +119,7 @@ bool regionsFromParams(XmlRpc::XmlRpcValue& value, RegionSet* out, std::vector<s
     errors->push_back("needs a 'regions' map of {id: {name, center, size, state}}");
     return false;
   }
-  out->frame_id = stringMember(value, "frame_id", "world");
+  out->frame_id = stringMember(value, "frame_id", "");
   for (auto& entry : value["regions"])
   {
     Region region;
