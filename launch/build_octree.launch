@@ -6,26 +6,17 @@
      roslaunch launch/build_octree.launch bag:=$PWD/x.bag save_path:=$PWD/x.ot save_on_exit:=true exit_at_end:=true
      rosservice call /octree_builder/save     # any time: writes ~save_path -->
 <launch>
-  <!-- bag to play (absolute path) -->
-  <arg name="bag"/>
-  <!-- playback speed factor (rosbag play -r); the builder keeps up with 1.0 at QVGA/VGA -->
-  <arg name="rate" default="1.0"/>
-  <!-- shut everything down when the bag ends (with save_on_exit: a one-shot bag -> file) -->
-  <arg name="exit_at_end" default="false"/>
-  <!-- builder parameters (every one commented there); the args below override some of them -->
-  <arg name="config" default="$(dirname)/../config/builder.yaml"/>
-  <!-- leaf size [m] -->
-  <arg name="resolution" default="0.05"/>
-  <!-- searchable-space YAML (frame_id, min, max): only this box is built; "" = everything -->
-  <arg name="searchable_space_file" default=""/>
-  <!-- file for ~save and save_on_exit: .ot (full) or .bt (binary) -->
-  <arg name="save_path" default="$(env PWD)/octree.ot"/>
-  <!-- write save_path when the launch ends -->
-  <arg name="save_on_exit" default="false"/>
-  <!-- cloud topic to integrate (playback.launch's output) -->
-  <arg name="cloud" default="/camera/depth_registered/points"/>
-  <!-- start RViz with config/octree.rviz -->
-  <arg name="rviz" default="false"/>
+  <arg name="bag" doc="bag to play (absolute path)"/>
+  <arg name="rate" default="1.0" doc="playback speed factor (rosbag play -r); the builder keeps up with 1.0 at QVGA/VGA"/>
+  <arg name="exit_at_end" default="false" doc="shut everything down when the bag ends (with save_on_exit: a one-shot bag to file)"/>
+  <arg name="config" default="$(dirname)/../config/builder.yaml" doc="builder parameters (every one commented there); the args below override some"/>
+  <arg name="resolution" default="0.05" doc="leaf size [m]"/>
+  <arg name="fixed_frame" default="world" doc="REP 105 fixed frame the map is built in, the builder's ~frame_id (map on a mobile robot, world for a fixed arm)"/>
+  <arg name="searchable_space_file" default="" doc="searchable-space YAML (frame_id, min, max [m]): only this box is built; empty = everything"/>
+  <arg name="save_path" default="$(env PWD)/octree.ot" doc="file for ~save and save_on_exit: .ot (full) or .bt (binary)"/>
+  <arg name="save_on_exit" default="false" doc="write save_path when the launch ends"/>
+  <arg name="cloud" default="/camera/depth_registered/points" doc="PointCloud2 topic to integrate (playback.launch's output)"/>
+  <arg name="rviz" default="false" doc="start RViz with config/octree.rviz"/>
 
   <!-- XYZ clouds are enough for the octree (rgb:=false skips the RGB synchroniser) -->
   <include file="$(dirname)/playback.launch">
@@ -38,6 +29,7 @@
   <node pkg="spatial_change_detection" type="octree_builder_node" name="octree_builder" output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <param name="resolution" value="$(arg resolution)"/>
+    <param name="frame_id" value="$(arg fixed_frame)"/>
     <param name="searchable_space_file" value="$(arg searchable_space_file)"/>
     <param name="save_path" value="$(arg save_path)"/>
     <param name="save_on_shutdown" value="$(arg save_on_exit)"/>

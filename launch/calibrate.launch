@@ -16,7 +16,7 @@
        doc="phase 2 output (camera frame + arm pose per click)"/>
   <arg name="calibration_file" default="$(dirname)/../config/calibration.yaml"
        doc="phase 3 output, published as ee_frame -> camera_frame on /tf_static"/>
-  <arg name="world_frame" default="world"/>
+  <arg name="world_frame" default="world" doc="REP 105 fixed frame of the arm base and the tool points (world for a fixed arm, map on a mobile robot)"/>
   <arg name="ee_frame" default="ee_link" doc="parent of the calibrated transform"/>
   <arg name="camera_frame" default="camera_link" doc="child of the calibrated transform"/>
   <arg name="tip_frame" default="ee_link" doc="frame of the tool that touches the points"/>

@@ -3,19 +3,13 @@
      roslaunch launch/demo.launch mode:=octree model_file:=$(pwd)/before.ot target_file:=$(pwd)/after.ot
      roslaunch launch/demo.launch mode:=regions regions_file:=$(pwd)/regions.yaml target_file:=$(pwd)/after.ot -->
 <launch>
-  <!-- "octree" (model octree vs target octree) or "regions" (World Model regions vs target octree) -->
-  <arg name="mode" default="octree"/>
-  <!-- .bt/.ot files to compare (model_file only in octree mode) -->
-  <arg name="model_file" default=""/>
-  <arg name="target_file"/>
-  <!-- regions YAML, e.g. from `rosrun wm_json_bridge wm_to_regions` (regions mode) -->
-  <arg name="regions_file" default=""/>
-  <!-- World Model the updates are attributed to -->
-  <arg name="world_model" default="$(dirname)/../config/world_model_example.json"/>
-  <!-- journal of JSON update documents -->
-  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/demo_updates.jsonl"/>
-  <!-- show the markers in RViz -->
-  <arg name="rviz" default="false"/>
+  <arg name="mode" default="octree" doc="octree (model octree vs target octree) or regions (World Model regions vs target octree)"/>
+  <arg name="model_file" default="" doc="model .bt/.ot file (octree mode)"/>
+  <arg name="target_file" doc="target .bt/.ot file to compare"/>
+  <arg name="regions_file" default="" doc="regions YAML, e.g. from rosrun wm_json_bridge wm_to_regions (regions mode)"/>
+  <arg name="world_model" default="$(dirname)/../config/world_model_example.json" doc="World Model JSON the updates are attributed to"/>
+  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/demo_updates.jsonl" doc="journal of JSON update documents (JSON Lines)"/>
+  <arg name="rviz" default="false" doc="show the markers in RViz"/>
 
   <include file="$(dirname)/detect.launch">
     <arg name="mode" value="$(arg mode)"/>

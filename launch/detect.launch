@@ -7,38 +7,28 @@
      Regions mode:
        roslaunch launch/detect.launch mode:=regions regions_file:=$(pwd)/config/regions_example.yaml target_file:=... -->
 <launch>
-  <!-- "octree" (model octree vs target octree) or "regions" (regions vs target octree) -->
-  <arg name="mode" default="octree"/>
-  <!-- Topics the detector reads (octomap_compat_msgs/Octomap, binary or full) -->
-  <arg name="model_topic" default="/model_octomap"/>
-  <arg name="target_topic" default="/target_octomap"/>
-  <!-- Optional .ot/.bt files published (latched) on those topics; "" = something else publishes them -->
-  <arg name="model_file" default=""/>
-  <arg name="target_file" default=""/>
-  <!-- Regions YAML loaded into regions_namespace (regions mode); "" = already on the parameter server -->
-  <arg name="regions_file" default=""/>
-  <arg name="regions_namespace" default="/regions"/>
-  <!-- Searchable space YAML {frame_id, min, max}; "" = compare all space (or set it in rqt_reconfigure) -->
-  <arg name="searchable_file" default=""/>
-  <!-- Parameter file (every parameter, commented) -->
-  <arg name="config" default="$(dirname)/../config/detector.yaml"/>
-  <!-- "robust" (config/detector.yaml: calibration tolerance, probability margins) or "spec" (SPEC §3
-       exactly: config/detector_spec.yaml loaded on top) -->
-  <arg name="semantics" default="robust"/>
-  <!-- "robot" (recordings from a moving robot: pose-error tolerance 0.04 m) or "fixed-camera" (both
-       recordings from one static camera pose: config/detector_fixed_camera.yaml loaded on top) -->
-  <arg name="profile" default="robot" doc="robot (moving robot: pose-error tolerance) or fixed-camera (one static camera pose: tolerance 0)"/>
-  <!-- Start RViz with config/detector.rviz -->
-  <arg name="rviz" default="false"/>
+  <arg name="mode" default="octree" doc="octree (model octree vs target octree) or regions (regions vs target octree)"/>
+  <arg name="model_topic" default="/model_octomap" doc="model octree topic (octomap_compat_msgs/Octomap, binary or full; octree mode)"/>
+  <arg name="target_topic" default="/target_octomap" doc="target octree topic (octomap_compat_msgs/Octomap, binary or full)"/>
+  <arg name="model_file" default="" doc=".ot/.bt file published latched on model_topic; empty = something else publishes it"/>
+  <arg name="target_file" default="" doc=".ot/.bt file published latched on target_topic; empty = something else publishes it"/>
+  <arg name="fixed_frame" default="world" doc="REP 105 fixed frame of the octrees (map on a mobile robot, world for a fixed arm); also the frame of the file publishers"/>
+  <arg name="regions_file" default="" doc="regions YAML loaded into regions_namespace (regions mode); empty = already on the parameter server"/>
+  <arg name="regions_namespace" default="/regions" doc="parameter namespace of the regions (regions mode)"/>
+  <arg name="searchable_file" default="" doc="searchable-space YAML {frame_id, min, max} [m]; empty = compare all space (or set it in rqt_reconfigure)"/>
+  <arg name="config" default="$(dirname)/../config/detector.yaml" doc="parameter file (every parameter, commented)"/>
+  <arg name="semantics" default="robust" doc="robust (config/detector.yaml: pose tolerance, probability margins) or spec (SPEC section 3 exactly: config/detector_spec.yaml on top)"/>
+  <arg name="profile" default="robot" doc="robot (moving robot: pose-error tolerance 0.04 m) or fixed-camera (one static camera pose: tolerance 0, config/detector_fixed_camera.yaml on top)"/>
+  <arg name="rviz" default="false" doc="start RViz with config/detector.rviz"/>
 
   <rosparam if="$(eval regions_file != '')" command="load" file="$(arg regions_file)" ns="$(arg regions_namespace)"/>
 
   <node if="$(eval model_file != '' and mode == 'octree')" pkg="octomap_file_tools" type="file2octomap_msg"
-        name="model_publisher" args="$(arg model_file)" output="screen">
+        name="model_publisher" args="$(arg model_file) --frame-id $(arg fixed_frame)" output="screen">
     <remap from="octomap" to="$(arg model_topic)"/>
   </node>
   <node if="$(eval target_file != '')" pkg="octomap_file_tools" type="file2octomap_msg"
-        name="target_publisher" args="$(arg target_file)" output="screen">
+        name="target_publisher" args="$(arg target_file) --frame-id $(arg fixed_frame)" output="screen">
     <remap from="octomap" to="$(arg target_topic)"/>
   </node>
 
@@ -49,6 +39,7 @@
     <param name="mode" value="$(arg mode)"/>
     <param name="regions_namespace" value="$(arg regions_namespace)"/>
     <param name="searchable_file" value="$(arg searchable_file)"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="model_octomap" to="$(arg model_topic)"/>
     <remap from="target_octomap" to="$(arg target_topic)"/>
   </node>

@@ -22,7 +22,7 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <arg name="loop_flag" value="$(eval '--loop' if loop else '')"/>
+  <arg name="loop_flag" value="$(eval '--loop' if loop else '')" doc="internal: rosbag play's --loop from loop (not settable)"/>
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg exit_at_end)"
         args="--clock -d $(arg start_delay_s) -r $(arg rate) $(arg loop_flag) $(arg bag)"/>
 

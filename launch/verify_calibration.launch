@@ -16,7 +16,7 @@
   <arg name="camera" default="camera" doc="camera namespace"/>
   <arg name="make_cloud" default="true"
        doc="turn camera/depth_registered/image_raw into camera/depth_registered/points here"/>
-  <arg name="rviz" default="true"/>
+  <arg name="rviz" default="true" doc="start RViz with config/verify_calibration.rviz"/>
 
   <node pkg="camera_calibration_3pt" type="publish_calibration" name="publish_calibration" output="screen">
     <param name="calibration_file" value="$(arg calibration_file)"/>

@@ -2,20 +2,13 @@
      documents on world_model_updates (std_msgs/String) and in a durable journal.
      Example: roslaunch launch/wm_bridge.launch model:=$(pwd)/config/world_model_example.json -->
 <launch>
-  <!-- World Model JSON the updates are attributed to ("" = no attribution) -->
-  <arg name="model" default="$(dirname)/../config/world_model_example.json"/>
-  <!-- journal of update documents (JSON Lines); survives restarts, the sequence continues -->
-  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/updates.jsonl"/>
-  <!-- InconsistencyArray topic of the detector (detect.launch: /detector/inconsistencies, latched) -->
-  <arg name="inconsistencies" default="/detector/inconsistencies"/>
-  <!-- topic the JSON documents are published on (for the Logistic Planner) -->
-  <arg name="updates" default="world_model_updates"/>
-  <!-- source robot named in every document -->
-  <arg name="robot_id" default="robot_1"/>
-  <!-- write new World Model version files for confirmed updates (next to the journal, models/) -->
-  <arg name="apply_updates" default="false"/>
-  <!-- all other parameters, commented -->
-  <arg name="config" default="$(find wm_json_bridge)/config/wm_bridge.yaml"/>
+  <arg name="model" default="$(dirname)/../config/world_model_example.json" doc="World Model JSON the updates are attributed to (empty = no attribution)"/>
+  <arg name="journal" default="$(env HOME)/.ros/wm_json_bridge/updates.jsonl" doc="journal of update documents (JSON Lines); survives restarts, the sequence continues"/>
+  <arg name="inconsistencies" default="/detector/inconsistencies" doc="InconsistencyArray topic of the detector (detect.launch: /detector/inconsistencies, latched)"/>
+  <arg name="updates" default="world_model_updates" doc="topic the JSON documents are published on (for the Logistic Planner)"/>
+  <arg name="robot_id" default="robot_1" doc="source robot named in every document"/>
+  <arg name="apply_updates" default="false" doc="write new World Model version files for confirmed updates (next to the journal, models/)"/>
+  <arg name="config" default="$(find wm_json_bridge)/config/wm_bridge.yaml" doc="all other bridge parameters, commented"/>
 
   <node pkg="wm_json_bridge" type="wm_json_bridge_node" name="wm_json_bridge" output="screen">
     <rosparam command="load" file="$(arg config)"/>
