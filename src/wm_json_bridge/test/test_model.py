@@ -5,8 +5,8 @@ import math
 
 import numpy as np
 import pytest
+from scd_common import rotations
 
-from wm_json_bridge import transforms
 from wm_json_bridge.jsonfmt import dumps
 from wm_json_bridge.model import WorldModel, WorldModelError
 from wm_json_bridge.schema import WORLD_MODEL_SCHEMA
@@ -108,20 +108,6 @@ def test_all_problems_are_reported_at_once(tiny):
     assert "unknown parent" in text and "duplicate id" in text
 
 
-def test_rpy_is_fixed_axis_roll_pitch_yaw():
-    # yaw 90 deg maps x to y; roll 90 deg maps y to z; R = Rz Ry Rx applies roll first.
-    r = transforms.rotation_from_rpy([math.pi / 2, 0, math.pi / 2])
-    np.testing.assert_allclose(r @ [0, 1, 0], [0, 0, 1], atol=1e-12)
-    np.testing.assert_allclose(r @ [1, 0, 0], [0, 1, 0], atol=1e-12)
-
-
-def test_rpy_round_trip():
-    rpy = [0.3, -0.7, 2.5]
-    np.testing.assert_allclose(
-        transforms.rpy_from_rotation(transforms.rotation_from_rpy(rpy)), rpy, atol=1e-12
-    )
-
-
 def test_world_pose_is_product_of_transforms_from_root(tiny):
     # rack yawed 90 deg at (1, 0, 0.5); level at rack (0, 0, 0.2); box at level (0.3, 0, 0)
     tiny["nodes"][1]["origin"]["rpy"] = [0, 0, math.pi / 2]
@@ -131,9 +117,9 @@ def test_world_pose_is_product_of_transforms_from_root(tiny):
     tf = model.world_transform("box_1")
     np.testing.assert_allclose(tf[:3, 3], [1.0, 0.3, 0.7], atol=1e-12)
     expected = (
-        transforms.make_transform([1.0, 0, 0.5], [0, 0, math.pi / 2])
-        @ transforms.make_transform([0, 0, 0.2], [0, 0, 0])
-        @ transforms.make_transform([0.3, 0, 0], [0, 0, 0])
+        rotations.transform_from_xyz_rpy([1.0, 0, 0.5], [0, 0, math.pi / 2])
+        @ rotations.transform_from_xyz_rpy([0, 0, 0.2], [0, 0, 0])
+        @ rotations.transform_from_xyz_rpy([0.3, 0, 0], [0, 0, 0])
     )
     np.testing.assert_allclose(tf, expected, atol=1e-12)
 

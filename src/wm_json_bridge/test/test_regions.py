@@ -4,9 +4,9 @@ import itertools
 
 import pytest
 import yaml
+from scd_common.boxes import Box
 
 from wm_json_bridge.cli import regions_main
-from wm_json_bridge.geometry import Aabb
 from wm_json_bridge.model import WorldModel
 from wm_json_bridge.regions import RegionConfig, generate_regions
 
@@ -28,9 +28,9 @@ def test_free_regions_tile_the_level_minus_the_box_exactly(tiny):
     free = [r.box for r in regions if r.state == "free"]
     level = model.world_aabb("rack_a_l0")
     box = model.world_aabb("box_1")
-    assert sum(b.volume for b in free) == pytest.approx(level.volume - box.volume)
+    assert sum(b.volume_m3 for b in free) == pytest.approx(level.volume_m3 - box.volume_m3)
     for a, b in itertools.combinations(free + [box], 2):
-        assert a.overlap_volume(b) == pytest.approx(0.0, abs=1e-12)
+        assert a.overlap_volume_m3(b) == pytest.approx(0.0, abs=1e-12)
     assert all(level.intersection(b) == b for b in free)
 
 
@@ -38,7 +38,7 @@ def test_margin_shrinks_every_region(tiny):
     regions, _ = generate_regions(WorldModel.from_dict(tiny), RegionConfig(margin_m=0.02))
     box = next(r for r in regions if r.id == "box_1").box
     assert box.size == pytest.approx((0.16, 0.16, 0.16))
-    level = Aabb((0.5, -0.25, 0.3), (1.5, 0.25, 0.7)).shrunk(0.02)
+    level = Box((0.5, -0.25, 0.3), (1.5, 0.25, 0.7)).grown(-0.02)
     assert all(level.intersection(r.box) == r.box for r in regions if r.state == "free")
 
 
@@ -59,7 +59,7 @@ def test_example_model_regions(example_path):
     assert free_containers == {"rack_r1_l0", "rack_r1_l1", "rack_r2_l0", "rack_r2_l1", "floor_f1"}
     assert len(warnings) == 2  # the two evacuation slopes are tilted
     for a, b in itertools.combinations(regions, 2):
-        assert a.box.overlap_volume(b.box) == 0.0, "%s overlaps %s" % (a.id, b.id)
+        assert a.box.overlap_volume_m3(b.box) == 0.0, "%s overlaps %s" % (a.id, b.id)
 
 
 def test_cli_writes_the_shared_regions_yaml(tmp_path, example_path):

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from scenario_sim.scene import parse_scene
+from scenario_sim.scene import corners, parse_scene
 from wm_json_bridge.model import WorldModel
 from wm_json_bridge.regions import generate_regions
 from wm_json_bridge.scene import world_model_to_scene
@@ -34,8 +34,8 @@ def test_free_regions_do_not_touch_the_simulated_rack_structure(model_and_scene)
     free = [r.box for r in regions if r.state == "free"]
     for rack_id in ("rack_r1", "rack_r2"):
         for prim in scene.object(rack_id).primitives:
-            corners = _corners(prim)
-            lo, hi = corners.min(axis=0), corners.max(axis=0)
+            pts = corners(prim)
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
             for box in free:
                 overlap = np.minimum(hi, box.max) - np.maximum(lo, box.min)
                 assert not np.all(overlap > 0), "%s %s overlaps a free region" % (
@@ -43,8 +43,3 @@ def test_free_regions_do_not_touch_the_simulated_rack_structure(model_and_scene)
                     prim.part,
                 )
 
-
-def _corners(prim):
-    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    local = signs * prim.half_extents_m
-    return local @ prim.pose[:3, :3].T + prim.pose[:3, 3]

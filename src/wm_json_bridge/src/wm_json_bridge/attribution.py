@@ -12,7 +12,6 @@ Attributions are plain dicts (they go into the JSON documents as they are).
 import dataclasses
 import math
 
-from . import geometry
 from .regions import describe_container
 from .detections import EXCEEDING, MISSING
 
@@ -65,21 +64,21 @@ class Attributor:
         """
         if det.kind != MISSING or self.model is None or frame_id != self.model.frame_id:
             return [det]
-        det_box = geometry.Aabb(tuple(det.min), tuple(det.max))
         parts = []
         for node in self.model.of_type(self.config.object_types):
             if not node.has_volume:
                 continue
-            box = self.model.world_aabb(node.id).shrunk(-self.config.attribution_tolerance_m)
-            inter = det_box.intersection(box)
-            if inter is not None and box.volume > 0 and inter.volume / box.volume >= self.config.min_overlap_fraction:
+            box = self.model.world_aabb(node.id).grown(self.config.attribution_tolerance_m)
+            # A detection's bounds may be flat (one cell layer); intersection() then gives None.
+            inter = box.intersection(det)
+            if inter is not None and inter.volume_m3 / box.volume_m3 >= self.config.min_overlap_fraction:
                 parts.append(inter)
         if len(parts) < 2:
             return [det]
-        total = sum(p.volume for p in parts)
+        total = sum(p.volume_m3 for p in parts)
         out = []
         for part in parts:
-            share = part.volume / total
+            share = part.volume_m3 / total
             out.append(dataclasses.replace(
                 det, center=part.center, min=part.min, max=part.max,
                 volume_m3=det.volume_m3 * share, cell_count=max(1, round(det.cell_count * share))))
@@ -91,13 +90,12 @@ class Attributor:
             node = self.model.nodes[det.region_id]
             if node.name in self.config.object_types:
                 return node, 1.0  # regions generated from the model use object ids as keys
-        det_box = geometry.Aabb(tuple(det.min), tuple(det.max))
         best, best_fraction = None, 0.0
         for node in self.model.of_type(self.config.object_types):
             if not node.has_volume:
                 continue
-            box = self.model.world_aabb(node.id).shrunk(-self.config.attribution_tolerance_m)
-            fraction = _covered_fraction(det, det_box, box)
+            box = self.model.world_aabb(node.id).grown(self.config.attribution_tolerance_m)
+            fraction = _covered_fraction(det, box)
             if fraction > best_fraction:
                 best, best_fraction = node, fraction
         if best_fraction < self.config.min_overlap_fraction:
@@ -123,9 +121,9 @@ class Attributor:
             box = self.model.world_aabb(node.id)
             if (
                 box.contains(point, self.config.attribution_tolerance_m)
-                and box.volume < best_volume
+                and box.volume_m3 < best_volume
             ):
-                best, best_volume = node, box.volume
+                best, best_volume = node, box.volume_m3
         return best
 
     def _container_fields(self, container_id):
@@ -193,11 +191,11 @@ def _unattributed(reason):
     return {"type": "unattributed", "reason": reason, "text": reason}
 
 
-def _covered_fraction(det, det_box, box):
+def _covered_fraction(det, box):
     """Fraction of the detection's bounds inside ``box`` (centre test for flat bounds)."""
     if det.extent_volume_m3 <= 0:
         return 1.0 if box.contains(det.center) else 0.0
-    return det_box.overlap_volume(box) / det.extent_volume_m3
+    return box.overlap_volume_m3(det) / det.extent_volume_m3
 
 
 def _similar(a, b, ratio_max):

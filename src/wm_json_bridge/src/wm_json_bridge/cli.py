@@ -10,6 +10,7 @@ import os
 import sys
 
 import yaml
+from scd_common.atomic_io import write_atomic
 
 from . import regions as regions_mod
 from . import scene as scene_mod
@@ -35,8 +36,8 @@ def _write_yaml(doc, out, header):
     if out in (None, "-"):
         sys.stdout.write(text)
     else:
-        with open(out, "w", encoding="utf-8") as f:
-            f.write(text)
+        # Atomic: the detector may load the regions file while it is being rewritten.
+        write_atomic(out, text)
 
 
 def validate_main(argv=None):

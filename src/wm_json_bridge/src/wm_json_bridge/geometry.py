@@ -1,62 +1,11 @@
-"""Bounding-volume geometry: closed 2D polylines extruded along z, and axis-aligned boxes."""
+"""Bounding-volume geometry: closed 2D polylines extruded along z (boxes: scd_common.boxes)."""
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
 #: Two polyline points closer than this are the same point [m].
 POINT_TOL_M = 1e-9
-
-
-@dataclass(frozen=True)
-class Aabb:
-    """Axis-aligned box, ``min`` and ``max`` corners [m] as 3-tuples."""
-
-    min: tuple
-    max: tuple
-
-    @staticmethod
-    def of_points(points):
-        pts = np.asarray(points, dtype=float).reshape(-1, 3)
-        return Aabb(tuple(pts.min(axis=0).tolist()), tuple(pts.max(axis=0).tolist()))
-
-    @property
-    def center(self):
-        return tuple((a + b) / 2.0 for a, b in zip(self.min, self.max))
-
-    @property
-    def size(self):
-        return tuple(b - a for a, b in zip(self.min, self.max))
-
-    @property
-    def volume(self):
-        sx, sy, sz = self.size
-        return max(sx, 0.0) * max(sy, 0.0) * max(sz, 0.0)
-
-    def intersection(self, other):
-        """The overlap box, or None when the boxes do not overlap with positive volume."""
-        lo = tuple(max(a, b) for a, b in zip(self.min, other.min))
-        hi = tuple(min(a, b) for a, b in zip(self.max, other.max))
-        if any(h <= low for low, h in zip(lo, hi)):
-            return None
-        return Aabb(lo, hi)
-
-    def overlap_volume(self, other):
-        inter = self.intersection(other)
-        return 0.0 if inter is None else inter.volume
-
-    def contains(self, point, tol=0.0):
-        return all(a - tol <= p <= b + tol for p, a, b in zip(point, self.min, self.max))
-
-    def shrunk(self, margin):
-        """The box moved inwards by ``margin`` [m] on every face (may become empty)."""
-        return Aabb(tuple(a + margin for a in self.min), tuple(b - margin for b in self.max))
-
-    def distance_to(self, point):
-        """Euclidean distance from a point to the box [m], 0 inside."""
-        d = [max(a - p, 0.0, p - b) for p, a, b in zip(point, self.min, self.max)]
-        return math.sqrt(sum(v * v for v in d))
 
 
 def polyline_problems(polyline):

@@ -13,6 +13,8 @@ import json
 import os
 from dataclasses import dataclass
 
+from scd_common.atomic_io import fsync_directory
+
 
 class JournalError(ValueError):
     """The journal is corrupt somewhere other than a torn last line (message names the line)."""
@@ -92,7 +94,7 @@ class Journal:
         created = not os.path.exists(self.path)
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         if created:
-            _fsync_dir(self.path)
+            fsync_directory(os.path.dirname(self.path))
 
     def _quarantine(self, tail, good_size):
         with open(self.path + ".torn", "ab") as f:
@@ -132,10 +134,3 @@ class Journal:
             os.close(self._fd)
             self._fd = None
 
-
-def _fsync_dir(path):
-    fd = os.open(os.path.dirname(path) or ".", os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)

@@ -17,8 +17,10 @@ from dataclasses import dataclass, field
 
 import jsonschema
 import numpy as np
+from scd_common import rotations
+from scd_common.boxes import Box
 
-from . import geometry, transforms
+from . import geometry
 from .schema import FORMAT_NAME, WORLD_MODEL_SCHEMA
 
 
@@ -49,7 +51,7 @@ class Node:
         return self.polyline is not None
 
     def local_transform(self):
-        return transforms.make_transform(self.xyz, self.rpy)
+        return rotations.transform_from_xyz_rpy(self.xyz, self.rpy)
 
     def to_dict(self):
         doc = {
@@ -158,7 +160,7 @@ class WorldModel:
 
     def relative_transform(self, frame_id, node_id):
         """4x4 transform node frame -> ``frame_id`` node frame."""
-        return transforms.invert(self.world_transform(frame_id)) @ self.world_transform(node_id)
+        return rotations.invert_transform(self.world_transform(frame_id)) @ self.world_transform(node_id)
 
     def world_aabb(self, node_id):
         """Axis-aligned bounds of the node's bounding volume in the model frame, or None."""
@@ -166,14 +168,14 @@ class WorldModel:
         if not node.has_volume:
             return None
         corners = geometry.prism_corners(node.polyline, node.height)
-        return geometry.Aabb.of_points(transforms.apply(self.world_transform(node_id), corners))
+        return Box.of_points(rotations.apply_transform(self.world_transform(node_id), corners))
 
     def aabb_in_frame(self, frame_id, node_id):
         """Bounds of a node's volume expressed in another node's frame (e.g. its rack level)."""
         node = self.nodes[node_id]
         corners = geometry.prism_corners(node.polyline, node.height)
         tf = self.relative_transform(frame_id, node_id)
-        return geometry.Aabb.of_points(transforms.apply(tf, corners))
+        return Box.of_points(rotations.apply_transform(tf, corners))
 
     def volume(self, node_id):
         node = self.nodes[node_id]

@@ -15,7 +15,9 @@ axis-aligned bounds would cover its neighbours and the objects on it.
 import itertools
 from dataclasses import dataclass, field
 
-from . import geometry, transforms
+from scd_common import rotations
+from scd_common.boxes import Box
+
 
 
 @dataclass
@@ -49,7 +51,7 @@ class Region:
 
     id: str
     name: str
-    box: geometry.Aabb
+    box: Box
     state: str
     #: World Model node the region stands for (object id, or the container of a free region).
     node_id: str = ""
@@ -76,7 +78,7 @@ def generate_regions(model, config=None):
         if not node.has_volume:
             warnings.append("object %s has no bounding volume; no region" % node.id)
             continue
-        box = model.world_aabb(node.id).shrunk(config.margin_m)
+        box = model.world_aabb(node.id).grown(-config.margin_m)
         if _too_small(box, config):
             warnings.append("object %s is smaller than min_size_m after the margin" % node.id)
             continue
@@ -84,7 +86,7 @@ def generate_regions(model, config=None):
     for node in model.of_type(config.container_types):
         if not node.has_volume:
             continue
-        if not transforms.is_axis_aligned(model.world_transform(node.id)[:3, :3]):
+        if not rotations.is_axis_aligned(model.world_transform(node.id)[:3, :3]):
             warnings.append(
                 "container %s is not axis-aligned in %s; no free regions for it"
                 % (node.id, model.frame_id)
@@ -137,7 +139,7 @@ def _free_regions(model, container, config):
                 inner.append(cut)
     out = []
     for box in _subtract(outer, inner, config.min_size_m / 2.0):
-        box = box.shrunk(config.margin_m)
+        box = box.grown(-config.margin_m)
         if _too_small(box, config):
             continue
         rid = "%s_free_%d" % (container.id, len(out))
@@ -163,7 +165,7 @@ def _subtract(outer, holes, snap):
     shape = [len(c) - 1 for c in cuts]
 
     def cell_box(i, j, k):
-        return geometry.Aabb(
+        return Box(
             (cuts[0][i], cuts[1][j], cuts[2][k]), (cuts[0][i + 1], cuts[1][j + 1], cuts[2][k + 1])
         )
 
@@ -212,10 +214,11 @@ def _row_free(free, used, irange, jrange, krange):
 
 def _merged_box(cuts, b):
     i, i1, j, j1, k, k1 = b
-    return geometry.Aabb(
+    return Box(
         (cuts[0][i], cuts[1][j], cuts[2][k]), (cuts[0][i1 + 1], cuts[1][j1 + 1], cuts[2][k1 + 1])
     )
 
 
 def _too_small(box, config):
-    return any(s < config.min_size_m for s in box.size)
+    """True for a box the margin left empty (None) or thinner than min_size_m on an axis."""
+    return box is None or any(s < config.min_size_m for s in box.size)

@@ -17,9 +17,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+from scd_common import rotations
 from scenario_sim.catalog import PALLETS_M, SMALL_BOXES_M
-
-from . import transforms
 
 #: World Model node type -> scene object type. Types not listed (world, aisle, rack_level,
 #: floor_area, part) are structure or too small to render and are skipped.
@@ -119,7 +118,7 @@ def _apply_edits(model, edits):
 
 def _scene_object(model, node, warnings):
     tf = model.world_transform(node.id)
-    bottom = transforms.apply(tf, [0.0, 0.0, -node.height / 2.0])
+    bottom = rotations.apply_transform(tf, [0.0, 0.0, -node.height / 2.0])
     length, width = _rectangle_size(node, warnings)
     obj = {"id": node.id, "type": SCENE_TYPES[node.name]}
     model_key = node.properties.get("model")
@@ -127,7 +126,7 @@ def _scene_object(model, node, warnings):
         obj["model"] = model_key
     obj["pose"] = {
         "position": [_clean(v, 6) for v in bottom],
-        "rpy_deg": [_clean(math.degrees(a), 4) for a in transforms.rpy_from_rotation(tf[:3, :3])],
+        "rpy_deg": [_clean(math.degrees(a), 4) for a in rotations.rpy_from_matrix(tf[:3, :3])],
     }
     if obj["type"] == "rack":
         obj["rack"] = _rack_geometry(model, node, length, width)
@@ -161,7 +160,7 @@ def _rack_geometry(model, rack, length, depth):
         if level.properties.get("level") == "slope":
             geo.update(_slope_geometry(tf, level, rack, depth))
         else:
-            bottom_z = transforms.apply(tf, [0.0, 0.0, -level.height / 2.0])[2]
+            bottom_z = rotations.apply_transform(tf, [0.0, 0.0, -level.height / 2.0])[2]
             shelves.append(round(float(bottom_z) + rack.height / 2.0, 6))
     if shelves:
         geo["level_heights_m"] = sorted(shelves)
@@ -173,7 +172,7 @@ def _rack_geometry(model, rack, length, depth):
 
 def _slope_geometry(tf, level, rack, depth):
     """Front-edge height and angle of the slope's top surface (the level's bottom face)."""
-    p0 = transforms.apply(tf, [0.0, 0.0, -level.height / 2.0])
+    p0 = rotations.apply_transform(tf, [0.0, 0.0, -level.height / 2.0])
     normal = tf[:3, :3] @ np.array([0.0, 0.0, 1.0])
     y_front = -depth / 2.0
     # Plane through p0 with this normal, evaluated at the rack's front edge (x = 0, y = -D/2).

@@ -1,16 +1,19 @@
 """World Model version files and applying confirmed updates to a model.
 
 Versions are ``<dir>/<stem>.v<N>.json`` (N = the model's ``version``). Each is written atomically
-(temporary file in the same directory, fsync, rename, fsync of the directory), never over an
-existing file, so a crash leaves either the old set of versions or the old set plus one complete
-new file; older versions stay for audit and rollback.
+(scd_common.atomic_io: temporary file, fsync, hard link into place, fsync of the directory),
+never over an existing file, not even one a racing writer just made, so a crash leaves either
+the old set of versions or the old set plus one complete new file; older versions stay for audit
+and rollback.
 """
 
 import os
 import re
-import tempfile
 
-from . import geometry, transforms
+from scd_common import rotations
+from scd_common.atomic_io import write_atomic
+
+from . import geometry
 from .jsonfmt import dumps
 from .model import Node
 
@@ -40,24 +43,10 @@ def write_version(model, directory, stem):
     """
     os.makedirs(directory, exist_ok=True)
     path = version_path(directory, stem, model.version)
-    if os.path.exists(path):
-        raise FileExistsError("World Model version file %s exists already" % path)
-    fd, tmp = tempfile.mkstemp(prefix=".%s." % stem, suffix=".tmp", dir=directory)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(dumps(model.to_dict()) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-        os.rename(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    dfd = os.open(directory, os.O_RDONLY)
-    try:
-        os.fsync(dfd)
-    finally:
-        os.close(dfd)
+        write_atomic(path, dumps(model.to_dict()) + "\n", exclusive=True)
+    except FileExistsError:
+        raise FileExistsError("World Model version file %s exists already" % path) from None
     return path
 
 
@@ -87,11 +76,12 @@ def apply_update(model, track_id, attribution, detection):
 def _unknown_node(model, track_id, container_id, det):
     """A world-axis-aligned box node for an unknown object, under its container (or the root)."""
     parent = container_id if container_id in model.nodes else model.root.id
-    box = geometry.Aabb(tuple(det.min), tuple(det.max))
-    to_parent = transforms.invert(model.world_transform(parent))
-    xyz = transforms.apply(to_parent, box.center)
-    rpy = transforms.rpy_from_rotation(to_parent[:3, :3])
-    sx, sy, sz = (max(s, 1e-3) for s in box.size)
+    # Bounds, not a Box: a detection one cell layer thick is flat, and still gets a node.
+    center = [(a + b) / 2.0 for a, b in zip(det.min, det.max)]
+    to_parent = rotations.invert_transform(model.world_transform(parent))
+    xyz = rotations.apply_transform(to_parent, center)
+    rpy = rotations.rpy_from_matrix(to_parent[:3, :3])
+    sx, sy, sz = (max(b - a, 1e-3) for a, b in zip(det.min, det.max))
     return Node(
         id="unknown_%d" % track_id,
         name="unknown_object",
