@@ -24,11 +24,11 @@
   <rosparam if="$(eval regions_file != '')" command="load" file="$(arg regions_file)" ns="$(arg regions_namespace)"/>
 
   <node if="$(eval model_file != '' and mode == 'octree')" pkg="octomap_file_tools" type="file2octomap_msg"
-        name="model_publisher" args="$(arg model_file) --frame-id $(arg fixed_frame)" output="screen">
+        name="model_publisher" args="$(eval model_file + (' --frame-id ' + fixed_frame if fixed_frame else ''))" output="screen">
     <remap from="octomap" to="$(arg model_topic)"/>
   </node>
   <node if="$(eval target_file != '')" pkg="octomap_file_tools" type="file2octomap_msg"
-        name="target_publisher" args="$(arg target_file) --frame-id $(arg fixed_frame)" output="screen">
+        name="target_publisher" args="$(eval target_file + (' --frame-id ' + fixed_frame if fixed_frame else ''))" output="screen">
     <remap from="octomap" to="$(arg target_topic)"/>
   </node>
 
