@@ -30,7 +30,10 @@
   <depend>visualization_msgs</depend>
   <depend>yaml-cpp</depend>
 
+  <test_depend>genpy</test_depend>
+  <test_depend>octomap_file_tools</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>scenario_sim</test_depend>
   <test_depend>rosunit</test_depend>

@@ -76,4 +76,6 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   # Needs scenario_sim (make_scenario) and launch/playback.launch; run by rostest / run_tests.
   add_rostest(test/builder/pipeline.test DEPENDENCIES octree_builder_node octree_truth_iou)
+  # octomap_server's interface, called as octomap_msgs clients do (GetOctomap, clear_bbx, reconfigure).
+  add_rostest(test/builder/octree_builder_services.test DEPENDENCIES octree_builder_node)
 endif()

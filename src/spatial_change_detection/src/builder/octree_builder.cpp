@@ -213,8 +213,7 @@ bool OctreeBuilder::onClearBox(octomap_compat_msgs::BoundingBoxQuery::Request& r
   }
   catch (const std::invalid_argument& e)
   {
-    ROS_ERROR_THROTTLE(5.0, "octree_builder: ~clear_bbx refused: %s", e.what());
-    // The response has no field for it; roscpp sends an exception's text to the caller.
+    // The response has no field for it; roscpp logs an exception's text and sends it to the caller.
     throw std::invalid_argument(std::string("clear_bbx refused: ") + e.what());
   }
   dirty_ = true;
