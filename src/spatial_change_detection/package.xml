@@ -41,5 +41,5 @@
   <test_depend>libpcl-all-dev</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>region_definition_tool</test_depend>
+  <test_depend>scd_common</test_depend>
 </package>

@@ -5,7 +5,7 @@ import sys
 
 import numpy as np
 import pytest
-from region_definition_tool.pcd import read_pcd
+from scd_common.pcd import read_pcd_fields, read_pcd_xyz
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from test_detect_cli import moved_box, run, scene  # noqa: E402,F401  (moved_box is a fixture)
@@ -28,19 +28,20 @@ def detect_with_exports(tmp_path, moved_box, *extra):
 
 def test_pcd_holds_every_cell_with_kind_colour_and_cluster(tmp_path, moved_box):
     report, _, pcd = detect_with_exports(tmp_path, moved_box)
-    header, rows = ascii_table(pcd, "DATA ascii")
-    assert "FIELDS x y z rgb kind cluster size_m" in header
-    xyz = read_pcd(pcd)  # the workspace's own reader
-    assert xyz.shape == (rows.shape[0], 3) and np.allclose(xyz, rows[:, :3], atol=1e-6)
+    fields, width, height = read_pcd_fields(pcd)  # the workspace's own reader
+    assert list(fields) == ["x", "y", "z", "rgb", "kind", "cluster", "size_m"]
+    assert fields["rgb"].dtype == np.uint32 and fields["kind"].dtype == np.uint8
+    xyz = read_pcd_xyz(pcd)
+    assert xyz.shape == (width * height, 3) and width > 0
     clusters = report["clusters"]
-    assert set(rows[:, 5].astype(int)) == set(range(len(clusters)))
-    for row in rows:
-        cluster = clusters[int(row[5])]
-        kind = 0 if cluster["kind"] == "exceeding" else 1
-        assert row[4] == kind and int(row[3]) == (0xFF0000 if kind == 0 else 0x0000FF)
-        assert np.all(row[:3] > cluster["min"]) and np.all(row[:3] < cluster["max"])
+    assert set(fields["cluster"]) == set(range(len(clusters)))
+    for point, rgb, kind, index in zip(xyz, fields["rgb"], fields["kind"], fields["cluster"]):
+        cluster = clusters[index]
+        assert kind == (0 if cluster["kind"] == "exceeding" else 1)
+        assert rgb == (0xFF0000 if kind == 0 else 0x0000FF)
+        assert np.all(point > cluster["min"]) and np.all(point < cluster["max"])
     for i, cluster in enumerate(clusters):
-        sizes = rows[rows[:, 5] == i, 6]
+        sizes = fields["size_m"][fields["cluster"] == i].astype(float)
         assert np.sum(sizes ** 3) == pytest.approx(cluster["volume"], rel=1e-5)
 
 
@@ -58,7 +59,7 @@ def test_ply_header_announces_its_vertices_and_matches_the_pcd(tmp_path, moved_b
 def test_no_inconsistency_exports_empty_files(tmp_path, moved_box):
     _, ply, pcd = detect_with_exports(tmp_path, (moved_box[0], moved_box[0]))
     assert "element vertex 0" in open(ply).read()
-    assert read_pcd(pcd).shape == (0, 3)
+    assert read_pcd_xyz(pcd).shape == (0, 3)
 
 
 def test_export_refuses_other_extensions(tmp_path, moved_box):
