@@ -7,6 +7,7 @@ frame_id: world               # fixed frame of the map; clouds are transformed i
 resolution: 0.05              # [m] leaf edge length (0.02 for small boxes, 0.05 for racks)
 
 # --- sensor model: log-odds update with clamping (dissertation eq. 3.2-3.4) -------------------
+# Also at runtime: dynamic_reconfigure server ~sensor_model (cfg/OctreeBuilder.cfg, same names).
 sensor_model:
   hit: 0.7                    # P(occupied) of a voxel holding an endpoint, in (0.5, 1)
   miss: 0.4                   # P(occupied) of a voxel a ray passes through, in (0, 0.5)
