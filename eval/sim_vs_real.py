@@ -26,7 +26,7 @@ EVAL_DIR = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, EVAL_DIR)
 
 from scd_eval import noise_check as nc  # noqa: E402
-from scd_eval.pcd import read_pcd  # noqa: E402
+from scd_common.pcd import read_pcd_fields  # noqa: E402
 from scd_eval.real_bench import REAL_DATA_DIR, capture_key  # noqa: E402
 
 REAL_SETS = ("mosd", "mosd_stacked")
@@ -44,7 +44,7 @@ def log(msg):
 
 def read_capture(path):
     """(xyz (H*W, 3) [m], table mask) of an mOSD capture."""
-    fields, _, _ = read_pcd(path)
+    fields, _, _ = read_pcd_fields(path)
     xyz = np.column_stack([fields["x"], fields["y"], fields["z"]]).astype(float)
     label = fields["label"]
     return xyz, (label >= TABLE_LABELS[0]) & (label <= TABLE_LABELS[1])
@@ -112,7 +112,7 @@ def sim_pose(height_m):
 def sim_frames(seed, calibration_error, noise):
     """{height: xyz (H*W, 3), NaN where no reading} of one recording from each fixed pose."""
     from scenario_sim.camera import pixel_rays
-    from scenario_sim.geometry import invert
+    from scd_common.rotations import invert_transform as invert
     from scenario_sim.scenario import Scenario, ScenarioConfig
     from scenario_sim.scene import parse_scene
     from scenario_sim.trajectory import TrajectorySample

@@ -2,57 +2,28 @@
 from dataclasses import dataclass
 
 import numpy as np
+from scd_common import boxes
 
 EXCEEDING = "exceeding"
 MISSING = "missing"
 KINDS = (EXCEEDING, MISSING)
 
 
-@dataclass(frozen=True)
-class Box:
-    """A ground-truth object: world axis-aligned bounds [m], id and type from the truth YAML."""
+@dataclass(frozen=True, init=False)
+class Box(boxes.Box):
+    """A ground-truth object: its world axis-aligned box (scd_common.boxes.Box, lengths [m]) with
+    the id and type from the truth YAML. Raises ValueError naming the id for a box without volume."""
 
-    id: str
-    min: tuple
-    max: tuple
+    id: str = ""
     type: str = "small_box"
 
-    def __post_init__(self):
-        if len(self.min) != 3 or len(self.max) != 3:
-            raise ValueError(f"box {self.id}: min and max need 3 coordinates")
-        if any(lo >= hi for lo, hi in zip(self.min, self.max)):
-            raise ValueError(f"box {self.id}: every min must be < max, got {self.min} {self.max}")
-
-    @property
-    def center(self):
-        """Geometric centre [m] as a numpy array."""
-        return (np.asarray(self.min, float) + np.asarray(self.max, float)) / 2.0
-
-    @property
-    def volume(self):
-        """[m^3]"""
-        return float(np.prod(np.asarray(self.max, float) - np.asarray(self.min, float)))
-
-    def contains(self, point, margin_m=0.0):
-        """True if point lies inside the box grown by margin_m on every side (borders count)."""
-        p = np.asarray(point, float)
-        return bool(np.all(p >= np.asarray(self.min) - margin_m)
-                    and np.all(p <= np.asarray(self.max) + margin_m))
-
-    def touches(self, lo, hi, margin_m=0.0):
-        """True if the bounds [lo, hi] meet the box grown by margin_m (sharing a face counts)."""
-        return bool(np.all(np.asarray(lo, float) <= np.asarray(self.max) + margin_m)
-                    and np.all(np.asarray(hi, float) >= np.asarray(self.min) - margin_m))
-
-    def coverage(self, lo, hi):
-        """Fraction of the box's volume inside the bounds [lo, hi] (0..1)."""
-        inter = np.clip(np.minimum(np.asarray(self.max), hi) - np.maximum(np.asarray(self.min), lo), 0, None)
-        return float(np.prod(inter)) / self.volume
-
-    def overlaps(self, lo, hi):
-        """True if the box [lo, hi] shares a volume > 0 with this box (touching is not overlap)."""
-        return bool(np.all(np.asarray(lo, float) < np.asarray(self.max))
-                    and np.all(np.asarray(hi, float) > np.asarray(self.min)))
+    def __init__(self, id, min, max, type="small_box"):
+        object.__setattr__(self, "id", id)
+        object.__setattr__(self, "type", type)
+        try:
+            boxes.Box.__init__(self, min, max)
+        except boxes.BoxError as err:
+            raise ValueError(f"box {id}: {err}") from None
 
 
 @dataclass(frozen=True)

@@ -16,9 +16,9 @@ Each object's box is the 1st..99th percentile bounds of its points, in the camer
 from dataclasses import dataclass, field
 
 import numpy as np
+from scd_common.pcd import read_pcd_fields
 
 from .geometry import Box
-from .pcd import read_pcd
 from .truth import PairTruth
 
 DEPTH_CHANGE_M = 0.02
@@ -42,7 +42,7 @@ class Capture:
 
 def load_capture(path, name=None):
     """Capture from an mOSD PCD (fields label x y z rgba)."""
-    fields, _, _ = read_pcd(path)
+    fields, _, _ = read_pcd_fields(path)
     xyz = np.column_stack([fields["x"], fields["y"], fields["z"]]).astype(np.float64)
     return Capture(name or path, xyz, (fields["label"] // 10).astype(np.int64))
 

@@ -102,12 +102,12 @@ def score_class(changes, unmoving, clusters, margin_m):
         c, box = clusters[i], changes[j]
         score.matches.append(Match(
             box.id, i, float(np.linalg.norm(np.asarray(c.center) - box.center)),
-            float(np.linalg.norm(c.bounds_center - box.center)), c.volume_m3, box.volume))
+            float(np.linalg.norm(c.bounds_center - box.center)), c.volume_m3, box.volume_m3))
     score.tp = len(matched)
     score.fn = len(changes) - score.tp
     score.fp = len(clusters) - score.tp
     score.tn = sum(1 for box in unmoving
-                   if not any(box.overlaps(c.min, c.max) for c in clusters))
+                   if not any(box.overlaps(c) for c in clusters))
     return score
 
 
@@ -142,20 +142,20 @@ def score_class_coverage(changes, unmoving, clusters, margin_m, found=COVERAGE_F
         raise ValueError(f"margin_m must be >= 0, got {margin_m}")
     score = ClassScore()
     for box in changes:
-        best = max(((box.coverage(c.min, c.max), i) for i, c in enumerate(clusters)),
+        best = max(((box.coverage(c), i) for i, c in enumerate(clusters)),
                    default=(0.0, None))
         if best[0] >= found:
             c = clusters[best[1]]
             score.tp += 1
             score.matches.append(Match(
                 box.id, best[1], float(np.linalg.norm(np.asarray(c.center) - box.center)),
-                float(np.linalg.norm(c.bounds_center - box.center)), c.volume_m3, box.volume))
+                float(np.linalg.norm(c.bounds_center - box.center)), c.volume_m3, box.volume_m3))
         else:
             score.fn += 1
     accounted = list(changes) + list(ignored)
-    strays = [c for c in clusters if not any(b.touches(c.min, c.max, margin_m) for b in accounted)]
+    strays = [c for c in clusters if not any(b.touches(c, margin_m) for b in accounted)]
     score.fp = len(strays)
-    score.tn = sum(1 for box in unmoving if not any(box.overlaps(c.min, c.max) for c in strays))
+    score.tn = sum(1 for box in unmoving if not any(box.overlaps(c) for c in strays))
     return score
 
 

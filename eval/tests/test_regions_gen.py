@@ -23,4 +23,4 @@ def test_every_object_is_occupied_and_no_free_region_touches_one():
         lo = [c - s / 2 for c, s in zip(r["center"], r["size"])]
         hi = [c + s / 2 for c, s in zip(r["center"], r["size"])]
         assert all(s > 0 for s in r["size"])
-        assert not any(b.overlaps(lo, hi) for b in boxes), r["name"]
+        assert not any(b.overlaps(Box(r["name"], lo, hi)) for b in boxes), r["name"]

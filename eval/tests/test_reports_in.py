@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 
 from scd_eval.cache import Cache, key_of
-from region_definition_tool.pcd import write_pcd
-from scd_eval.pcd import lzf_decompress, read_pcd
+from scd_common.pcd import lzf_decompress, read_pcd_fields, write_pcd
 from scd_eval.reports_in import OutputError, load_detections, load_prototype, octree_resolution
 
 
@@ -61,7 +60,7 @@ def test_lzf_literal_run_and_back_reference():
 def test_pcd_write_then_read_roundtrip(tmp_path):
     pts = np.array([[0.0, 1.0, 2.0], [3.5, -1.25, 0.5]])
     write_pcd(str(tmp_path / "c.pcd"), pts)
-    fields, width, height = read_pcd(str(tmp_path / "c.pcd"))
+    fields, width, height = read_pcd_fields(str(tmp_path / "c.pcd"))
     assert (width, height) == (2, 1)
     np.testing.assert_allclose(np.column_stack([fields["x"], fields["y"], fields["z"]]), pts)
 

@@ -104,7 +104,7 @@ def test_bad_inputs_raise_clear_errors():
         score_class([], [], [], -1.0)
     with pytest.raises(ValueError, match="kind"):
         Detection("moved", (0, 0, 0), (0, 0, 0), (1, 1, 1))
-    with pytest.raises(ValueError, match="min must be < max"):
+    with pytest.raises(ValueError, match="box x: max must be > min"):
         Box("x", (0, 0, 0), (0, 1, 1))
 
 

@@ -26,6 +26,7 @@
   <exec_depend>tf2_py</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>scd_msgs</exec_depend>
+  <exec_depend>scd_common</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>

@@ -13,7 +13,7 @@ from sensor_msgs.msg import PointCloud2
 import bag_fixtures
 from marker_driver import wait_for
 from region_definition_tool.msg_conv import cloud_to_xyz
-from region_definition_tool.pcd import read_pcd
+from scd_common.pcd import read_pcd_xyz
 
 
 class MergeCloudsTest(unittest.TestCase):
@@ -43,7 +43,7 @@ class MergeCloudsTest(unittest.TestCase):
         msg, _ = self._run(bag, "-o", pcd, "--voxel-size-m=0.05", "--pixel-stride=2", topic="/merged_a")
         self.assertEqual(msg.header.frame_id, "world")
         published = cloud_to_xyz(msg)
-        saved = read_pcd(pcd)
+        saved = read_pcd_xyz(pcd)
         self.assertEqual(len(published), len(saved))
         self.assertTrue(np.allclose(published, saved, atol=1e-5))
         self.assertTrue(np.allclose(saved[:, 2], 0.0, atol=1e-3))  # floor at world z = 0

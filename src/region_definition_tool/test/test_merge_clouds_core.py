@@ -1,4 +1,4 @@
-"""merge_clouds core: PCD IO, voxel filter, depth back-projection, cloud conversion, bag merge."""
+"""merge_clouds core: voxel filter, depth back-projection, cloud conversion, bag merge."""
 import os
 import sys
 
@@ -9,34 +9,10 @@ from std_msgs.msg import Header
 from region_definition_tool.cloud_math import VoxelAccumulator, depth_to_points, transform_points
 from region_definition_tool.merge_clouds_main import MergeConfig, merge
 from region_definition_tool.msg_conv import cloud_to_xyz, xyz_to_cloud
-from region_definition_tool.pcd import PcdError, read_pcd, write_pcd
+from scd_common.pcd import read_pcd_xyz
 
 sys.path.insert(0, os.path.dirname(__file__))
 import bag_fixtures  # noqa: E402
-
-
-@pytest.mark.parametrize("binary", [True, False])
-def test_pcd_round_trip(tmp_path, binary):
-    points = np.random.default_rng(0).uniform(-5, 5, (100, 3)).astype(np.float32)
-    path = str(tmp_path / "c.pcd")
-    write_pcd(path, points, binary=binary)
-    assert np.allclose(read_pcd(path), points, atol=1e-4)
-    assert open(path, "rb").read(200).count(b"FIELDS x y z") == 1
-
-
-def test_pcd_reader_takes_extra_fields_as_pcl_writes_them(tmp_path):
-    path = tmp_path / "rgb.pcd"
-    path.write_text("VERSION 0.7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
-                    "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3 4.2e6\n5 6 7 0\n")
-    assert np.allclose(read_pcd(str(path)), [[1, 2, 3], [5, 6, 7]])
-
-
-def test_pcd_compressed_is_refused_clearly(tmp_path):
-    path = tmp_path / "c.pcd"
-    path.write_bytes(b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                     b"WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n\x00")
-    with pytest.raises(PcdError, match="binary_compressed"):
-        read_pcd(str(path))
 
 
 def test_voxel_filter_gives_centroids_and_is_chunk_independent():
@@ -83,7 +59,7 @@ def test_merge_bag_depth_images_lands_on_the_world_floor(tmp_path):
     bag_path, out = str(tmp_path / "floor.bag"), str(tmp_path / "merged.pcd")
     bag_fixtures.write_floor_bag(bag_path)
     merge(MergeConfig(bag=bag_path, output=out, voxel_size_m=0.05, pixel_stride=1), out=open(os.devnull, "w"))
-    points = read_pcd(out)
+    points = read_pcd_xyz(out)
     half_x, half_y = bag_fixtures.expected_floor_extent()
     assert np.allclose(points[:, 2], 0.0, atol=1e-3)  # the floor is z = 0 in world
     assert points[:, 0].min() == pytest.approx(-half_x, abs=0.06)

@@ -1,10 +1,12 @@
 """The shared searchable-space and regions YAML formats: round trips and clear errors."""
+import errno
 import os
+import stat
 
 import pytest
 import yaml
+from scd_common.boxes import Box
 
-from region_definition_tool.geometry import Box
 from region_definition_tool.regions import OCCUPIED, RegionSet, load_regions, save_regions
 from region_definition_tool.searchable_space import (SearchableSpace, load_searchable_space,
                                                      save_searchable_space)
@@ -13,7 +15,7 @@ from region_definition_tool.yaml_io import FormatError
 
 def test_searchable_space_round_trip(tmp_path):
     path = str(tmp_path / "space.yaml")
-    save_searchable_space(path, SearchableSpace(Box.from_min_max((-1, -2, 0), (3, 2, 1.5)), "world"))
+    save_searchable_space(path, SearchableSpace(Box((-1, -2, 0), (3, 2, 1.5)), "world"))
     raw = yaml.safe_load(open(path))
     assert raw == {"frame_id": "world", "min": [-1.0, -2.0, 0.0], "max": [3.0, 2.0, 1.5]}
     space = load_searchable_space(path)
@@ -22,8 +24,8 @@ def test_searchable_space_round_trip(tmp_path):
 
 def _sample_regions():
     regions = RegionSet("world")
-    regions.add(Box((1, 0, 0.5), (0.6, 0.4, 0.3)), name="rack R1 level 2")
-    regions.add(Box((2, 0, 0.5), (0.6, 0.4, 0.3)), state=OCCUPIED)
+    regions.add(Box.from_center_size((1, 0, 0.5), (0.6, 0.4, 0.3)), name="rack R1 level 2")
+    regions.add(Box.from_center_size((2, 0, 0.5), (0.6, 0.4, 0.3)), state=OCCUPIED)
     return regions
 
 
@@ -101,3 +103,19 @@ def test_config_yaml_examples_parse():
     root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")
     assert len(load_regions(f"{root}/config/regions_example.yaml")) >= 1
     load_searchable_space(f"{root}/config/searchable_space_example.yaml")
+
+
+def test_failed_save_keeps_the_old_file_and_leaves_no_temporary(tmp_path, monkeypatch):
+    path = tmp_path / "space.yaml"
+    save_searchable_space(str(path), SearchableSpace(Box((0, 0, 0), (1, 1, 1)), "world"))
+    before = path.read_text()
+    assert stat.S_IMODE(path.stat().st_mode) == 0o644  # the detector may run as another user
+
+    def failing_replace(src, dst):
+        raise OSError(errno.EIO, "Input/output error")
+
+    monkeypatch.setattr(os, "replace", failing_replace)
+    with pytest.raises(FormatError, match="cannot write"):
+        save_searchable_space(str(path), SearchableSpace(Box((0, 0, 0), (2, 2, 2)), "world"))
+    assert path.read_text() == before
+    assert os.listdir(tmp_path) == ["space.yaml"]

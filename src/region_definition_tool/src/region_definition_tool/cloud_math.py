@@ -3,6 +3,7 @@
 Lengths in metres; quaternions (x, y, z, w) as in geometry_msgs.
 """
 import numpy as np
+from scd_common.rotations import matrix_from_quaternion
 
 # Voxel indices are packed into one int64 with 21 bits per axis: +-2^20 voxels per axis, i.e.
 # +-10 km at 1 cm voxels, far beyond any warehouse.
@@ -10,27 +11,9 @@ _BITS = 21
 _OFFSET = 1 << (_BITS - 1)
 
 
-def quaternion_matrix(q) -> np.ndarray:
-    """3x3 rotation matrix of a unit quaternion (x, y, z, w); normalises it first.
-
-    Raises:
-        ValueError: the quaternion has zero length.
-    """
-    x, y, z, w = (float(v) for v in q)
-    norm = np.sqrt(x * x + y * y + z * z + w * w)
-    if norm == 0.0:
-        raise ValueError("zero-length quaternion")
-    x, y, z, w = x / norm, y / norm, z / norm, w / norm
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
-
-
 def transform_points(points: np.ndarray, translation, rotation_xyzw) -> np.ndarray:
     """Apply the rigid transform (translation [m], quaternion) to (N, 3) points."""
-    rot = quaternion_matrix(rotation_xyzw)
+    rot = matrix_from_quaternion(rotation_xyzw)
     return points @ rot.T + np.asarray(translation, dtype=float)
 
 

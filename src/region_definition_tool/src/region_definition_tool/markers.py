@@ -2,10 +2,10 @@
 import math
 
 from geometry_msgs.msg import Point, Pose, Quaternion, Vector3
+from scd_common.boxes import Box
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import InteractiveMarker, InteractiveMarkerControl, Marker
 
-from .geometry import Box
 from .regions import FREE
 
 #: RGBA of region boxes: free green, occupied red (the dissertation's Fig. 26 colours).

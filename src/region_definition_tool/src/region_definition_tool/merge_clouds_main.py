@@ -65,11 +65,11 @@ def merge(config: MergeConfig, out=sys.stderr) -> np.ndarray:
         ValueError: bad config, or no message of the bag could be used (with the reasons).
     """
     import rosbag
+    from scd_common.pcd import write_pcd
     from tqdm import tqdm
 
     from .bag_clouds import Stats, iter_world_points, load_tf, select_topics
     from .cloud_math import VoxelAccumulator
-    from .pcd import write_pcd
 
     config.validate()
     stats = Stats()
@@ -131,12 +131,12 @@ def _cloud_type():
 def main(argv=None) -> int:
     import rosbag
     import rospy
-    from .pcd import PcdError, read_pcd
+    from scd_common.pcd import PcdError, read_pcd_xyz
 
     args = parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     try:
         if args.pcd:
-            points = read_pcd(args.pcd)
+            points = read_pcd_xyz(args.pcd)
         else:
             points = merge(config_from_args(args))
     except (ValueError, PcdError, OSError, rosbag.ROSBagException) as err:

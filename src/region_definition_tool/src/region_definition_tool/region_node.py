@@ -10,12 +10,12 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
+from scd_common.boxes import Box
 from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback
 
 
 from . import markers
-from .geometry import Box, GeometryError
 from .node_common import file_service, make_lock, param_vec3, synchronized
 from .regions import FREE, OCCUPIED, RegionSet, load_regions, save_regions
 from .yaml_io import FormatError
@@ -38,7 +38,7 @@ class RegionToolConfig:
     handle_scale_m: float = 0.3           # arrow length of the handles
 
     def validate(self) -> None:
-        Box((0, 0, 0), self.default_size_m)  # raises GeometryError on size <= 0
+        Box.from_center_size((0, 0, 0), self.default_size_m)  # raises BoxError on size <= 0
         if not self.min_size_m > 0.0 or not self.handle_scale_m > 0.0:
             raise ValueError("min_size_m and handle_scale_m must be > 0")
         if not self.regions_namespace:
@@ -105,7 +105,7 @@ class RegionTool:
         else:
             src = self.regions.get(self._region_of(feedback.marker_name)).box
             center = (src.center[0], src.center[1] + (src.size[1] + size[1]) / 2.0 + 0.05, src.center[2])
-        region = self.regions.add(Box(center, size))
+        region = self.regions.add(Box.from_center_size(center, size))
         self._insert_region(region.region_id)
         self._commit()
 
@@ -228,7 +228,7 @@ def main():
     rospy.init_node("region_tool")
     try:
         config = RegionToolConfig.from_params()
-    except (ValueError, GeometryError) as err:
+    except ValueError as err:  # BoxError and FormatError are ValueErrors
         rospy.logfatal("region_tool: bad parameters: %s", err)
         return 1
     rospy.loginfo("region_tool: %s", config)

@@ -14,7 +14,8 @@ from dataclasses import dataclass, replace
 import re
 from typing import Dict, Optional
 
-from .geometry import Box, GeometryError
+from scd_common.boxes import Box, BoxError
+
 from .yaml_io import FormatError, read_yaml, require_mapping, rounded, write_yaml
 
 FREE = "free"
@@ -59,8 +60,8 @@ class Region:
         if missing:
             raise FormatError(f"{where}: missing key(s) {missing}")
         try:
-            box = Box(data["center"], data["size"])
-        except GeometryError as err:
+            box = Box.from_center_size(data["center"], data["size"])
+        except BoxError as err:
             raise FormatError(f"{where}: {err}") from None
         name = data.get("name", "")
         if not isinstance(name, str):

@@ -8,7 +8,8 @@ Format (lengths in metres)::
 """
 from dataclasses import dataclass
 
-from .geometry import Box, GeometryError
+from scd_common.boxes import Box, BoxError
+
 from .yaml_io import FormatError, read_yaml, require_mapping, rounded, write_yaml
 
 
@@ -37,8 +38,8 @@ class SearchableSpace:
         if not isinstance(frame_id, str) or not frame_id:
             raise FormatError(f"{where}: frame_id must be a non-empty string, got {frame_id!r}")
         try:
-            box = Box.from_min_max(data["min"], data["max"])
-        except GeometryError as err:
+            box = Box(data["min"], data["max"])
+        except BoxError as err:
             raise FormatError(f"{where}: {err}") from None
         return cls(box, frame_id)
 

@@ -6,12 +6,12 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
+from scd_common.boxes import Box, BoxError
 from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback, MarkerArray
 
 
 from . import markers
-from .geometry import Box, GeometryError
 from .node_common import file_service, make_lock, param_vec3, synchronized
 from .searchable_space import SearchableSpace, load_searchable_space, save_searchable_space
 from .yaml_io import FormatError
@@ -30,7 +30,7 @@ class SearchableToolConfig:
     handle_diameter_m: float = 0.08
 
     def validate(self) -> None:
-        Box.from_min_max(self.initial_min_m, self.initial_max_m)  # raises GeometryError
+        Box(self.initial_min_m, self.initial_max_m)  # raises BoxError
         if not self.handle_diameter_m > 0.0:
             raise ValueError(f"handle_diameter_m must be > 0, got {self.handle_diameter_m}")
 
@@ -68,14 +68,14 @@ class SearchableSpaceTool:
         self._rebuild()
 
     def box(self) -> Box:
-        """The current box; raises GeometryError if the corners coincide on an axis."""
+        """The current box; raises BoxError if the corners coincide on an axis."""
         return Box.from_corners(*self.corners.values())
 
     @synchronized
     def save(self, path: str) -> str:
         try:
             space = SearchableSpace(self.box(), self.frame_id)
-        except GeometryError as err:
+        except BoxError as err:
             raise FormatError(f"cannot save: {err}") from None
         save_searchable_space(path, space)
         return f"saved min {list(space.box.min)} max {list(space.box.max)} to {path}"
@@ -109,7 +109,7 @@ class SearchableSpaceTool:
     def _publish_box(self):
         try:
             box = self.box()
-        except GeometryError as err:
+        except BoxError as err:
             rospy.logwarn_throttle(2.0, "searchable_space_tool: %s", err)
             return
         self.box_pub.publish(MarkerArray(markers=[
@@ -134,7 +134,7 @@ def main():
     rospy.init_node("searchable_space_tool")
     try:
         config = SearchableToolConfig.from_params()
-    except (ValueError, GeometryError) as err:
+    except ValueError as err:  # BoxError and FormatError are ValueErrors
         rospy.logfatal("searchable_space_tool: bad parameters: %s", err)
         return 1
     rospy.loginfo("searchable_space_tool: %s", config)

@@ -1,8 +1,8 @@
 """Reading and writing the shared YAML files with clear errors (ROS-free)."""
 import os
-import tempfile
 
 import yaml
+from scd_common.atomic_io import write_atomic
 
 
 class FormatError(ValueError):
@@ -25,7 +25,8 @@ def read_yaml(path: str):
 
 
 def write_yaml(path: str, data, header: str = "") -> None:
-    """Write ``data`` to ``path`` atomically (a reader never sees half a file).
+    """Write ``data`` to ``path`` atomically and durably (a reader, or a reboot, never sees half a
+    file; a failed write leaves the old one).
 
     Raises:
         FormatError: the directory cannot be written.
@@ -34,10 +35,7 @@ def write_yaml(path: str, data, header: str = "") -> None:
     text = header + yaml.safe_dump(data, default_flow_style=None, sort_keys=False)
     try:
         os.makedirs(directory, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp_", suffix=".yaml")
-        with os.fdopen(fd, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(tmp, path)
+        write_atomic(path, text)
     except OSError as err:
         raise FormatError(f"{path}: cannot write: {err.strerror}") from None
 
