@@ -201,7 +201,7 @@ class Pipeline:
 
         import numpy as np
         from region_definition_tool import merge_clouds_main as merge_clouds
-        from region_definition_tool.pcd import write_pcd
+        from scd_common.pcd import write_pcd
         src = os.path.dirname(os.path.abspath(merge_clouds.__file__))
         ident = tree_hash(glob.glob(os.path.join(src, "*.py")))
         key = key_of(step="merge", tool=ident, bag=file_hash(bag), crop=crop, leaf=leaf_m)
