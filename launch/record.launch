@@ -17,6 +17,8 @@
   <arg name="fps_hz" default="30" doc="frame rate [Hz]"/>
   <arg name="publish_tf" default="true"
        doc="publish camera_link -> camera_{rgb,depth}_optical_frame (static)"/>
+  <arg name="camera_info_url" default=""
+       doc="RGB calibration (file:///path.yaml); empty = ~/.ros/camera_info/openni2_rgb.yaml if it exists, else the device's intrinsics"/>
   <arg name="extra_topics" default="" doc="more topics to record, space separated"/>
 
   <arg name="width_px" value="$(eval 640 if resolution == 'vga' else 320)"/>
@@ -33,14 +35,14 @@
       <param name="color_enabled" value="true"/>
       <param name="rgb_frame_id" value="$(arg camera)_rgb_optical_frame"/>
       <param name="depth_frame_id" value="$(arg camera)_depth_optical_frame"/>
+      <param name="camera_info_url" value="$(arg camera_info_url)"/>
     </node>
   </group>
 
-  <!-- Same fixed camera frames as openni2_launch and scenario_sim. -->
-  <node if="$(arg publish_tf)" pkg="openni2_camera_lite" type="camera_frames_publisher"
-        name="$(arg camera)_frames">
-    <param name="camera" value="$(arg camera)"/>
-  </node>
+  <!-- Same fixed camera frames as openni2_launch and scenario_sim (tf2_ros static publishers). -->
+  <include if="$(arg publish_tf)" file="$(find openni2_camera_lite)/launch/camera_frames.launch">
+    <arg name="camera" value="$(arg camera)"/>
+  </include>
 
   <!-- rosbag record, started only once the driver advertises depth (no empty bags). -->
   <node pkg="openni2_camera_lite" type="record_when_ready" name="recorder" output="screen"

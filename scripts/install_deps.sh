@@ -11,6 +11,8 @@ PACKAGES=(
   # ros-core-dev: roscpp, rosbag, rostest and the common message packages (C++ side); ros-core:
   # roslaunch, rosbag, rosparam and the other command-line tools; rosbash: rosrun
   ros-core-dev ros-core rosbash
+  # tf2_ros's static_transform_publisher (and tf2_tools' echo, view_frames)
+  tf2-tools
   # python modules the nodes and tests import
   python3-rospy python3-rostest python3-rosunit python3-tf2-ros python3-tf2-msgs
   python3-std-msgs python3-std-srvs python3-geometry-msgs python3-sensor-msgs
@@ -20,6 +22,7 @@ PACKAGES=(
   liboctomap-dev octomap-tools libpcl-dev libyaml-cpp-dev
   libdynamic-reconfigure-config-init-mutex-dev libtf2-ros-dev
   libnodeletlib-dev libnodeletlib-tools libdepth-image-proc-dev libopenni2-dev
+  libimage-transport-dev libcamera-info-manager-dev
   # python side
   python3-numpy python3-yaml python3-scipy python3-matplotlib python3-tqdm python3-pytest
   python3-jsonschema

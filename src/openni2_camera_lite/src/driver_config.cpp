@@ -16,9 +16,18 @@ std::string DriverConfig::validate() const
     return "fps_hz must be 30 or 60, got " + std::to_string(fps_hz);
   if (wait_timeout_ms <= 0)
     return "wait_timeout_ms must be > 0";
-  if (rgb_frame_id.empty() || depth_frame_id.empty())
-    return "rgb_frame_id and depth_frame_id must not be empty";
+  for (const std::string* id : { &rgb_frame_id, &depth_frame_id })
+    if (!isOpticalFrameName(*id))
+      return "rgb_frame_id and depth_frame_id must name optical frames (REP 103: z forward), "
+             "ending in _optical_frame; got '" + *id + "'";
   return "";
+}
+
+bool isOpticalFrameName(const std::string& frame_id)
+{
+  static const std::string suffix = "_optical_frame";
+  return frame_id.size() > suffix.size() &&
+         frame_id.compare(frame_id.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::array<double, 9> Intrinsics::k() const

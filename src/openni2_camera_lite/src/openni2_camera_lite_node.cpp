@@ -3,7 +3,7 @@
 // set up. The device check comes before any NodeHandle, so it needs no master.
 #include <ros/ros.h>
 
-#include "openni2_camera_lite/camera_publisher.h"
+#include "openni2_camera_lite/frame_publisher.h"
 #include "openni2_camera_lite/openni2_device.h"
 #include "openni2_camera_lite/ros_params.h"
 
@@ -12,7 +12,7 @@ using namespace openni2_camera_lite;
 namespace
 {
 /// Publish frames until shutdown; a missing frame is a throttled warning, not an exit.
-void streamUntilShutdown(Openni2Device& device, CameraPublisher& publisher,
+void streamUntilShutdown(Openni2Device& device, FramePublisher& publisher,
                          const DriverConfig& config)
 {
   StreamKind kind;
@@ -41,8 +41,8 @@ int main(int argc, char** argv)
     ROS_INFO_STREAM("openni2_camera_lite: " << describe(config));
     Openni2Device device(config);
     ROS_INFO_STREAM("openni2_camera_lite: streaming from " << device.description());
-    CameraPublisher publisher(nh, config, device.colorIntrinsics(), device.depthIntrinsics(),
-                              device.registered());
+    FramePublisher publisher(nh, config, device.colorIntrinsics(), device.depthIntrinsics(),
+                             device.registered());
     streamUntilShutdown(device, publisher, config);
   }
   catch (const DeviceError& e)

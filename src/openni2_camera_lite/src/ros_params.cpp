@@ -16,6 +16,8 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh)
   pnh.param("wait_timeout_ms", c.wait_timeout_ms, c.wait_timeout_ms);
   pnh.param("rgb_frame_id", c.rgb_frame_id, c.rgb_frame_id);
   pnh.param("depth_frame_id", c.depth_frame_id, c.depth_frame_id);
+  pnh.param("camera_info_url", c.camera_info_url, c.camera_info_url);
+  pnh.param("depth_camera_info_url", c.depth_camera_info_url, c.depth_camera_info_url);
   return c;
 }
 
@@ -25,7 +27,8 @@ std::string describe(const DriverConfig& c)
   s << "device_uri='" << c.device_uri << "' " << c.width_px << "x" << c.height_px << "@"
     << c.fps_hz << "Hz depth_registration=" << c.depth_registration
     << " color_enabled=" << c.color_enabled << " wait_timeout_ms=" << c.wait_timeout_ms
-    << " rgb_frame_id=" << c.rgb_frame_id << " depth_frame_id=" << c.depth_frame_id;
+    << " rgb_frame_id=" << c.rgb_frame_id << " depth_frame_id=" << c.depth_frame_id
+    << " camera_info_url='" << c.camera_info_url << "' depth_camera_info_url='" << c.depth_camera_info_url << "'";
   return s.str();
 }
 }  // namespace openni2_camera_lite

@@ -31,6 +31,18 @@ TEST(DriverConfig, RejectsUnsupportedModesWithTheFieldName)
   EXPECT_NE(c.validate().find("frame_id"), std::string::npos);
 }
 
+TEST(DriverConfig, ImageFramesMustBeOpticalFrames)
+{
+  DriverConfig c;
+  c.depth_frame_id = "camera_link";  // x forward: depth images in it would be rotated 90 degrees
+  EXPECT_NE(c.validate().find("_optical_frame"), std::string::npos);
+  c = DriverConfig();
+  c.rgb_frame_id = "xtion_rgb_optical_frame";
+  EXPECT_EQ(c.validate(), "");
+  EXPECT_FALSE(openni2_camera_lite::isOpticalFrameName("_optical_frame"));
+  EXPECT_FALSE(openni2_camera_lite::isOpticalFrameName("camera_optical_frame_x"));
+}
+
 TEST(Intrinsics, XtionFieldOfViewGivesTheKnownFocalLength)
 {
   const double deg = M_PI / 180.0;

@@ -17,12 +17,20 @@ struct DriverConfig
   bool depth_registration = true;  ///< hardware depth-to-colour registration
   bool color_enabled = true;     ///< stream RGB as well as depth
   int wait_timeout_ms = 2000;    ///< frame wait before a "no frames" warning [ms]
-  std::string rgb_frame_id = "camera_rgb_optical_frame";
-  std::string depth_frame_id = "camera_depth_optical_frame";
+  /// Image frames are optical frames (z forward, x right, y down; REP 103), named *_optical_frame.
+  std::string rgb_frame_id = "camera_rgb_optical_frame";    ///< RGB and registered depth
+  std::string depth_frame_id = "camera_depth_optical_frame";  ///< unregistered depth
+  /// camera_info_manager URLs (file:///..., package://...). Empty: camera_info_manager's default
+  /// file, ${ROS_HOME}/camera_info/NAME.yaml, if it exists, else the device's intrinsics.
+  std::string camera_info_url;        ///< RGB, and registered depth (it has the RGB geometry)
+  std::string depth_camera_info_url;  ///< unregistered depth
 
   /// Empty when valid, otherwise a message naming the bad field.
   std::string validate() const;
 };
+
+/// True when frame_id ends in "_optical_frame" and has a prefix before it.
+bool isOpticalFrameName(const std::string& frame_id);
 
 /// Pinhole intrinsics of an undistorted image [px].
 struct Intrinsics
