@@ -52,9 +52,12 @@ public:
         return false;  // updateNode's early abort: a leaf at the bound in the update's direction
       const bool was_occupied = node->getLogOdds() >= occupied_;
       tree_.updateNodeLogOdds(node, hit ? hit_ : miss_);
-      const bool is_occupied = node->getLogOdds() >= occupied_;
-      if (changes_ && (created || was_occupied != is_occupied))
-        changes_->push_back({ keyOfCode(*b), is_occupied });
+      if (changes_)
+      {
+        const bool is_occupied = node->getLogOdds() >= occupied_;
+        if (created || was_occupied != is_occupied)
+          changes_->push_back({ keyOfCode(*b), is_occupied });
+      }
       return true;
     }
     if (!tree_.nodeHasChildren(node) && !created && isSaturated(node->getLogOdds(), b, e))
