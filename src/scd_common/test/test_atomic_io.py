@@ -63,3 +63,16 @@ def test_fsync_directory_refuses_a_missing_directory(tmp_path):
     atomic_io.fsync_directory(str(tmp_path))
     with pytest.raises(OSError):
         atomic_io.fsync_directory(str(tmp_path / "missing"))
+
+
+def test_a_symlink_keeps_pointing_at_the_new_file(tmp_path):
+    (tmp_path / "real.yaml").write_text("old")
+    os.symlink("real.yaml", str(tmp_path / "link.yaml"))
+    write_atomic(str(tmp_path / "link.yaml"), "new")
+    assert os.path.islink(str(tmp_path / "link.yaml"))
+    assert (tmp_path / "real.yaml").read_text() == "new"
+
+
+def test_a_device_is_written_not_replaced():
+    write_atomic(os.devnull, "discarded")
+    assert stat.S_ISCHR(os.stat(os.devnull).st_mode)

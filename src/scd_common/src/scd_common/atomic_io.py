@@ -19,7 +19,8 @@ def write_atomic(path: str, data: Union[bytes, str], exclusive: bool = False,
     """Write ``data`` (str is written as UTF-8) to ``path`` atomically and durably.
 
     With ``exclusive`` an existing ``path`` is never replaced, even by a writer racing this one
-    (the new file is hard-linked into place, which fails if the name exists).
+    (the new file is hard-linked into place, which fails if the name exists). A symlink's target
+    is replaced; a device or pipe is written as it is (it cannot be replaced).
 
     Raises:
         FileExistsError: ``exclusive`` and ``path`` exists.
@@ -27,7 +28,14 @@ def write_atomic(path: str, data: Union[bytes, str], exclusive: bool = False,
     """
     if isinstance(data, str):
         data = data.encode("utf-8")
-    directory = os.path.dirname(os.path.abspath(path))
+    # Through a symlink the file it points to is replaced, not the link.
+    path = os.path.realpath(path)
+    if not exclusive and os.path.exists(path) and not os.path.isfile(path):
+        # A device or pipe (/dev/null, /dev/stdout, a fifo) can only be written, not replaced.
+        with open(path, "wb") as stream:
+            stream.write(data)
+        return
+    directory = os.path.dirname(path)
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(fd, "wb") as stream:
