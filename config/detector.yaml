@@ -8,6 +8,8 @@ mode: octree                 # "octree": model_octomap vs target_octomap; "regio
 max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
 fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (map: mobile robot, world: fixed arm); regions and
                              #       searchable files without frame_id are in it; "" = whatever frame the target has
+viewpoints_m: []             # [m] [[x, y, z], ...] sensor positions in fixed_frame (a static camera: its one position): a change
+                             #       needs a line of sight in the recording that calls the space free; [] = no such test
 
 # --- Regions mode ---------------------------------------------------------------------------------
 regions_namespace: /regions  # parameter namespace holding {frame_id, regions: {id: {name, center, size, state}}}
@@ -39,7 +41,7 @@ searchable_max_z_m: 1.0      # [dyn]
 
 # --- Clustering ---------------------------------------------------------------------------------
 min_extent_m: 0.05           # [dyn] clusters whose bounds' largest side is shorter are dropped [m] (object-sized filter)
-min_cells: 15                # [dyn] clusters with fewer cells are dropped (noise is a handful; a 6 cm object at 1 m shows ~18 at 2 cm)
+min_cells: 10                # [dyn] clusters with fewer cells are dropped (noise is a handful; one face of a 6 cm object is 9 at 2 cm)
 volume_threshold_m3: 0.0     # [dyn] SPEC's filter: clusters with less summed cell volume are dropped [m^3]; 0 = off
 extent_center: true          # [dyn] report the centre of the object's extent (cluster bounds, bottom taken down to the
                              #       support it rests on) instead of the volume-weighted cell mean (false = SPEC §3)

@@ -188,7 +188,7 @@ def use_private_detect(pipe, exe, extra):
     wrapper = os.path.join(args_tmp(), "detect")
     with open(wrapper, "w") as f:
         flags = " ".join(extra)
-        f.write(f'#!/bin/sh\nLD_LIBRARY_PATH={lib}:$LD_LIBRARY_PATH exec {exe} {flags} "$@"\n')
+        f.write(f'#!/bin/sh\nLD_LIBRARY_PATH={lib}:$LD_LIBRARY_PATH exec {exe} "$@" {flags}\n')
     os.chmod(wrapper, 0o755)
     original = pipe._tool
 

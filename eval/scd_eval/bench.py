@@ -50,10 +50,11 @@ class DataSet:
     aisle: tuple = None         # regions mode: free aisle box (min, max) [m]
     profile: str = ""           # detect --profile for every run ("" = the detector's defaults)
     grid_kind: str = "table9"   # "table9" (the dissertation's grid) or "real" (grid.real_grid)
+    viewpoints: tuple = ()      # detect --viewpoint: the one static sensor position [m] if known
 
     def parameter_sets(self):
         """[(label, params)] this set runs detect with: its default first."""
-        return grid.parameter_sets(self.with_grid, self.profile, self.grid_kind)
+        return grid.parameter_sets(self.with_grid, self.profile, self.grid_kind, self.viewpoints)
 
     def steps(self):
         """Number of tool runs, for the progress bar."""

@@ -36,9 +36,11 @@ def real_grid():
             for t in TOLERANCES_M for c in MIN_CELLS]
 
 
-def parameter_sets(with_grid=True, profile="", kind="table9"):
-    """The detector's defaults (no overrides, or the named profile) first, then the grid (Table
-    9's, or the real-data one) if asked."""
+def parameter_sets(with_grid=True, profile="", kind="table9", viewpoints=()):
+    """The detector's defaults (no overrides, or the named profile; the sensor positions if
+    known) first, then the grid (Table 9's, or the real-data one) if asked."""
     base = {"profile": profile} if profile else {}
+    if viewpoints:
+        base["viewpoints_m"] = [tuple(p) for p in viewpoints]
     points = (table9() if kind == "table9" else real_grid()) if with_grid else []
     return [(DEFAULT, base)] + [(label, dict(base, **params)) for label, params in points]

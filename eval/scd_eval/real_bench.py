@@ -24,6 +24,8 @@ REAL_DATA_DIR = os.environ.get("REAL_DATA_DIR") or next(
 # All captures of a set share one static camera pose (their READMEs say so): nothing moved
 # between two recordings but the objects, which is the detector's fixed-camera profile.
 PROFILE = "fixed-camera"
+#: the captures' world is the camera's optical frame, sensor at its origin (the data READMEs)
+SENSOR_ORIGIN_M = (0.0, 0.0, 0.0)
 OCTREE_RESOLUTION_M = 0.02   # the builder's setting for table-top objects of 5-30 cm
 
 
@@ -60,7 +62,8 @@ def dataset(folder):
     return DataSet(f"real/{os.path.basename(os.path.normpath(folder))}", scenes,
                    consecutive_pairs(list(scenes)), frames=1, resolution="vga",
                    trajectory="static camera", with_prototype=True,
-                   octree_resolution_m=OCTREE_RESOLUTION_M, profile=PROFILE, grid_kind="real")
+                   octree_resolution_m=OCTREE_RESOLUTION_M, profile=PROFILE, grid_kind="real",
+                   viewpoints=(SENSOR_ORIGIN_M,))
 
 
 def record(pipe, ds, tick):

@@ -21,9 +21,11 @@ DETECT_FLAGS = {"exceeding_ratio": "--exceeding-ratio", "missing_ratio": "--miss
 
 def detect_args(params):
     """detect's flags for {DetectorConfig field: value}; a "profile" goes first (it resets the
-    others)."""
+    others); "viewpoints_m" is a list of (x, y, z) [m], one --viewpoint each."""
     params = dict(params or {})
     args = ["--profile", params.pop("profile")] if "profile" in params else []
+    for point in params.pop("viewpoints_m", ()):
+        args += ["--viewpoint", ",".join(repr(float(c)) for c in point)]
     for name, value in sorted(params.items()):
         args += [DETECT_FLAGS[name], str(value) if isinstance(value, int) else repr(float(value))]
     return args

@@ -76,3 +76,19 @@ def test_pinhole_intrinsics_are_recovered_from_the_points():
     assert abs(fx - 50.0) < 1e-6 and abs(fy - 50.0) < 1e-6
     assert abs(cx - W / 2) < 1e-6 and abs(cy - H / 2) < 1e-6
     assert depth_mm(c, W, H)[0, 0] == 800 and depth_mm(c, W, H)[20, 30] == 1000
+
+
+def test_real_sets_pass_the_camera_position_to_every_detect_run(tmp_path):
+    """The captures' sensor sits at the origin of their frame: every run (default and grid) gets
+    --viewpoint 0,0,0 after --profile, which would otherwise reset it."""
+    from scd_eval.tools import detect_args
+    folder = tmp_path / "set"
+    folder.mkdir()
+    (folder / "README.md").write_text("captures")
+    for n in ("a1", "a2"):
+        (folder / f"{n}.pcd").write_text("")
+    ds = real_bench.dataset(str(folder))
+    for _, params in ds.parameter_sets():
+        args = detect_args(params)
+        assert args[:2] == ["--profile", "fixed-camera"]
+        assert args[2:4] == ["--viewpoint", "0.0,0.0,0.0"]

@@ -13,6 +13,7 @@ add_library(scd_core
   src/octree_io.cpp
   src/regions_io.cpp
   src/registration.cpp
+  src/visibility.cpp
 )
 target_link_libraries(scd_core ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
@@ -72,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_fast_vs_thesis.cpp
     test/test_registration_and_centre.cpp
     test/test_robustness.cpp
+    test/test_visibility.cpp
   )
   target_link_libraries(scd_test_core scd_core)
 

@@ -1,4 +1,5 @@
 #include "spatial_change_detection/detection.h"
+#include "spatial_change_detection/visibility.h"
 
 #include <cctype>
 #include <chrono>
@@ -194,6 +195,12 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
                                    config.missing_ratio, &exceeding, &missing);
   exceeding = outsideTolerance(*algorithm, std::move(exceeding), model, config);
   missing = outsideTolerance(*algorithm, std::move(missing), compared, config);
+  if (!config.viewpoints_m.empty())
+  {
+    // Exceeding: the model calls the cell free; missing: the target does. Was it in view?
+    exceeding = visibleCells(std::move(exceeding), model, config.viewpoints_m, evidenceRule(config));
+    missing = visibleCells(std::move(missing), compared, config.viewpoints_m, evidenceRule(config));
+  }
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();

@@ -65,6 +65,9 @@ std::string DetectionConfig::validate() const
     return "occupied_min_probability must be in [0, 1], got " + std::to_string(occupied_min_probability);
   if (!std::isfinite(registration_max_shift_m) || registration_max_shift_m < 0.0)
     return "registration_max_shift_m must be finite and >= 0, got " + std::to_string(registration_max_shift_m);
+  for (const Vec3& v : viewpoints_m)
+    if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
+      return "viewpoints_m must be finite points [m]";
   if (searchable)
     return validateBox(searchable->box);
   return "";

@@ -148,7 +148,7 @@ def test_profile_flag_sets_the_fixed_camera_tolerance_and_unknown_profiles_are_r
     out = tmp_path / "out.json"
     assert run("--model", moved_box[0], "--target", moved_box[1], "--json", out).returncode == 0
     report = json.loads(out.read_text())
-    assert (report["tolerance"], report["min_extent"], report["min_cells"]) == (0.04, 0.05, 15)
+    assert (report["tolerance"], report["min_extent"], report["min_cells"]) == (0.04, 0.05, 10)
     assert run("--model", moved_box[0], "--target", moved_box[1], "--profile", "fixed-camera",
                "--json", out).returncode == 0
     assert json.loads(out.read_text())["tolerance"] == 0

@@ -12,7 +12,7 @@ ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 def node_param_names():
     """Rosparams read in ros_params.cpp (pnh.param) plus the dynamic_reconfigure entries."""
     with open(os.path.join(HERE, "..", "src", "node", "ros_params.cpp")) as f:
-        static = set(re.findall(r'pnh\.param\("(\w+)"', f.read()))
+        static = set(re.findall(r'pnh\.(?:param|getParam)\("(\w+)"', f.read()))
     dynamic = {p["name"] for p in DetectorConfig.config_description["parameters"]}
     return static, dynamic
 

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "spatial_change_detection/bounding_box.h"
 
@@ -85,11 +86,16 @@ struct DetectionConfig
   /// Object-sized filter: a cluster is kept only if the largest side of its bounds is at least
   /// this [m] (a 6 cm cup at 2 cm leaves spans >= 6 cm) ...
   double min_extent_m = 0.05;
-  /// ... and holds at least this many leaf-size cells: the evidence (a speck of sensor noise or
-  /// a grazed edge is a handful of cells at any leaf size; a 6 cm object seen at 1 m shows two
-  /// 3x3-cell faces at 2 cm, 18 cells, and the smallest STAMINA box at 5 cm more; a pruned cell
-  /// counts as the leaves it stands for). Both 0 = off.
-  int min_cells = 15;
+  /// ... and holds more leaf-size cells than one face of the smallest object: a 6 cm object at
+  /// 2 cm shows a 3x3 face (a removed one may leave only that face: carving stops short of the
+  /// surface behind), while sensor specks are a handful. A pruned cell counts as the leaves it
+  /// stands for. Both 0 = off.
+  int min_cells = 10;
+  /// Octree mode: where the sensor stood while the trees were recorded [m, tree frame] (a static
+  /// camera: its one position). A cell is inconsistent only if the tree that calls it free had a
+  /// line of sight to it from one of these (visibility.h): free space behind an occluder comes
+  /// from rays grazing past it. Empty = no visibility test (a robot's many poses, SPEC).
+  std::vector<Vec3> viewpoints_m;
   /// Compare only inside this box; none = all space.
   std::optional<SearchableBox> searchable;
   Algorithm algorithm = Algorithm::Fast;

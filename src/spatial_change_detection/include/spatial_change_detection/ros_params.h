@@ -29,6 +29,10 @@ struct NodeConfig
   /// ~fixed_frame: REP 105 fixed frame the octrees must arrive in ("map" on a mobile robot, "world"
   /// for a fixed arm); regions and searchable files without frame_id are taken in it. "" = any.
   std::string fixed_frame = "world";
+  /// ~viewpoints_m: [[x, y, z], ...] where the sensor stood, in the fixed frame [m] (a static
+  /// camera: its position); DetectionConfig::viewpoints_m. [] = no visibility test.
+  std::vector<Vec3> viewpoints_m;
+  std::string param_error;  ///< a param that could not be read (validate() reports it)
 
   /// @return empty if valid, else what is wrong.
   std::string validate() const;

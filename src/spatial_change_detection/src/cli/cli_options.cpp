@@ -1,5 +1,6 @@
 #include "cli_options.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 
@@ -98,6 +99,18 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     *error = "--algorithm must be fast or thesis, got '" + value + "'";
     return false;
   }
+  if (flag == "--viewpoint")
+  {
+    Vec3 v;
+    char tail = 0;
+    if (std::sscanf(value.c_str(), "%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &tail) == 3)
+    {
+      o->config.viewpoints_m.push_back(v);
+      return true;
+    }
+    *error = "--viewpoint needs X,Y,Z in metres, got '" + value + "'";
+    return false;
+  }
   if (flag == "--repeat")
   {
     o->repeat = std::atoi(value.c_str());
@@ -152,9 +165,10 @@ std::string cliUsage()
   return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
          "              [--profile robot|fixed-camera] [--semantics robust|spec]\n"
          "              [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
-         "              [--min-extent 0.05] [--min-cells 15] [--volume-threshold 0]\n"
+         "              [--min-extent 0.05] [--min-cells 10] [--volume-threshold 0]\n"
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
+         "              [--viewpoint X,Y,Z ...]\n"
          "              [--center extent|cells] [--algorithm fast|thesis] [--repeat 1]\n"
          "              [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
@@ -165,6 +179,8 @@ std::string cliUsage()
          "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins,\n"
          "ratios 0, no registration, cell-mean centres); --registration-max-shift in m (0 = none);\n"
          "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"
+         "--viewpoint X,Y,Z (repeatable, m): where the sensor stood; a cell is inconsistent only if the\n"
+         "tree that calls it free had a line of sight to it (a static camera: give its position).\n"
          "later flags override single values. --repeat N reports the median cycle time.\n"
          "--frame: the frame of the octree files (they carry none); default: the frame_id of the\n"
          "regions/searchable YAML, else world; a YAML file in another frame is an error.\n"

@@ -87,7 +87,8 @@ void DetectorNode::applySearchableFile()
 
 void DetectorNode::reconfigure(DetectorConfig& dynamic, uint32_t /*level*/)
 {
-  const DetectionConfig candidate = toDetectionConfig(dynamic);
+  DetectionConfig candidate = toDetectionConfig(dynamic);
+  candidate.viewpoints_m = node_config_.viewpoints_m;
   const std::string error = candidate.validate();
   if (!error.empty())
   {

@@ -47,10 +47,27 @@ bool regionFromParams(const std::string& id, XmlRpc::XmlRpcValue& value, Region*
   }
   return makeRegion(id, stringMember(value, "name", id), center, size, stringMember(value, "state", ""), region, error);
 }
+
+bool toPoints(XmlRpc::XmlRpcValue& value, std::vector<Vec3>* out)
+{
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    return false;
+  out->clear();
+  for (int i = 0; i < value.size(); ++i)
+  {
+    std::vector<double> p;
+    if (!toVector(value[i], &p) || p.size() != 3)
+      return false;
+    out->push_back({ p[0], p[1], p[2] });
+  }
+  return true;
+}
 }  // namespace
 
 std::string NodeConfig::validate() const
 {
+  if (!param_error.empty())
+    return param_error;
   if (mode != "octree" && mode != "regions")
     return "~mode must be 'octree' or 'regions', got '" + mode + "'";
   if (!(std::isfinite(max_rate_hz) && max_rate_hz > 0.0))
@@ -69,6 +86,9 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("regions_check_period_s", config.regions_check_period_s, config.regions_check_period_s);
   pnh.param("searchable_file", config.searchable_file, config.searchable_file);
   pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
+  XmlRpc::XmlRpcValue points;
+  if (pnh.getParam("viewpoints_m", points) && !toPoints(points, &config.viewpoints_m))
+    config.param_error = "~viewpoints_m must be a list of [x, y, z] points [m]";
   return config;
 }
 
