@@ -4,8 +4,11 @@
 
 #include <vector>
 
+#include <octomap/OcTree.h>
+
 #include "spatial_change_detection/algorithm.h"
-#include "spatial_change_detection/detection.h"
+#include "spatial_change_detection/detection_config.h"
+#include "spatial_change_detection/types.h"
 
 namespace spatial_change_detection
 {
