@@ -1,6 +1,6 @@
 // `fast`: the ratio test by one walk over both trees together (each node of one tree with the
-// node of the other on the same cube; subtrees unknown in the other are skipped), and clustering
-// by union-find over cell ids with open-addressing hash lookups of the neighbour positions.
+// node of the other on the same cube; subtrees unknown in the other are skipped); its clustering
+// is connectedComponents() in clusters.cpp (union-find over cell ids).
 // Comparison is O(N + M) node visits, clustering O(N * 26 * depths present). The tolerance ring
 // (only for cells the ratio test flags) is one descent per cell over integer key ranges from the
 // smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
@@ -8,10 +8,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <numeric>
 #include <vector>
 
 #include "spatial_change_detection/algorithm.h"
+
+#include "clusters.h"
 
 namespace spatial_change_detection
 {
@@ -305,140 +306,6 @@ bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_vox
   return occupiedInRing(tree, node, start, grown, cell);
 }
 
-class UnionFind
-{
-public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t i)
-  {
-    while (parent_[i] != i)
-      i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-      parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-private:
-  std::vector<std::size_t> parent_;
-};
-
-/// Cell id of the cube at `depth` that contains the same-depth-as-`cell` cube at `index`.
-std::uint64_t ancestorId(const std::array<std::uint32_t, 3>& index, int from_depth, int depth)
-{
-  Cell ancestor;
-  ancestor.depth = depth;
-  for (int i = 0; i < 3; ++i)
-    ancestor.index[i] = index[i] >> (from_depth - depth);
-  return ancestor.id();
-}
-
-/// Cell id -> index into the cells, open addressing with linear probing (no per-entry
-/// allocation; the clustering's lookups dominate its cost).
-class CellIndex
-{
-public:
-  explicit CellIndex(std::size_t n)
-  {
-    std::size_t capacity = 16;
-    while (capacity < 2 * n)
-      capacity *= 2;
-    mask_ = capacity - 1;
-    slots_.assign(capacity, Slot{ kEmpty, 0 });
-  }
-  /// Keeps the first index given for an id.
-  void insert(std::uint64_t id, std::size_t index)
-  {
-    for (std::size_t at = slotOf(id);; at = (at + 1) & mask_)
-    {
-      if (slots_[at].id == id)
-        return;
-      if (slots_[at].id == kEmpty)
-      {
-        slots_[at] = Slot{ id, index };
-        return;
-      }
-    }
-  }
-  /// @return false if the id is absent.
-  bool find(std::uint64_t id, std::size_t* index) const
-  {
-    for (std::size_t at = slotOf(id);; at = (at + 1) & mask_)
-    {
-      if (slots_[at].id == id)
-      {
-        *index = slots_[at].index;
-        return true;
-      }
-      if (slots_[at].id == kEmpty)
-        return false;
-    }
-  }
-
-private:
-  // Cell ids use bits 0..52 only.
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{ 0 };
-  struct Slot
-  {
-    std::uint64_t id;
-    std::size_t index;
-  };
-  std::size_t slotOf(std::uint64_t id) const
-  {
-    return static_cast<std::size_t>((id * 0x9E3779B97F4A7C15ull) >> 32) & mask_;
-  }
-  std::size_t mask_ = 0;
-  std::vector<Slot> slots_;
-};
-
-/// Offset k = (dx + 1) + 3 (dy + 1) + 9 (dz + 1) as (dx, dy, dz); 26 - k is its opposite.
-constexpr std::array<std::array<int, 3>, 27> kOffsets = [] {
-  std::array<std::array<int, 3>, 27> table{};
-  for (int k = 0; k < 27; ++k)
-    table[k] = { { k % 3 - 1, k / 3 % 3 - 1, k / 9 - 1 } };
-  return table;
-}();
-
-/// Unites cell i with every cell of equal or coarser size touching it; the finer side of each
-/// neighbour pair always finds the coarser one, so all pairs are seen. An equal-size pair is seen
-/// from both sides, so equal sizes are looked up in the 13 offsets before (0, 0, 0) only.
-void uniteNeighbours(const std::vector<Cell>& cells, std::size_t i, const CellIndex& ids,
-                     const std::vector<int>& depths, UnionFind* sets)
-{
-  const Cell& cell = cells[i];
-  const std::int64_t limit = std::int64_t{ 1 } << cell.depth;
-  for (int offset = 0; offset < 27; ++offset)
-  {
-    if (offset == 13)
-      continue;  // (0, 0, 0): the cell itself
-    std::array<std::uint32_t, 3> index;
-    bool inside = true;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const std::int64_t value = static_cast<std::int64_t>(cell.index[axis]) + kOffsets[offset][axis];
-      inside = inside && value >= 0 && value < limit;
-      index[axis] = static_cast<std::uint32_t>(value);
-    }
-    if (!inside)
-      continue;
-    for (int depth : depths)
-    {
-      if (depth > cell.depth || (depth == cell.depth && offset > 13))
-        continue;  // finer cells find this one themselves; the equal-size one finds it too
-      std::size_t found;
-      if (ids.find(ancestorId(index, cell.depth, depth), &found))
-      {
-        sets->unite(i, found);
-        break;  // disjoint cells: only one can contain this position
-      }
-    }
-  }
-}
-
 class FastAlgorithm : public DetectionAlgorithm
 {
 public:
@@ -502,40 +369,7 @@ public:
 
   std::vector<std::vector<std::size_t>> cluster(const std::vector<Cell>& cells, double /*resolution*/) const override
   {
-    CellIndex ids(cells.size());
-    std::vector<bool> has_depth(kMaxDepth + 1, false);
-    for (std::size_t i = 0; i < cells.size(); ++i)
-    {
-      ids.insert(cells[i].id(), i);
-      has_depth[cells[i].depth] = true;
-    }
-    std::vector<int> depths;  // finest first: most cells sit there
-    for (int depth = kMaxDepth; depth >= 0; --depth)
-      if (has_depth[depth])
-        depths.push_back(depth);
-    UnionFind sets(cells.size());
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      uniteNeighbours(cells, i, ids, depths, &sets);
-    return groups(cells.size(), &sets);
-  }
-
-private:
-  static std::vector<std::vector<std::size_t>> groups(std::size_t n, UnionFind* sets)
-  {
-    constexpr std::size_t kNone = ~std::size_t{ 0 };
-    std::vector<std::size_t> slot(n, kNone);  // group of each set root (roots are cell indices)
-    std::vector<std::vector<std::size_t>> out;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      std::size_t& group = slot[sets->find(i)];
-      if (group == kNone)
-      {
-        group = out.size();
-        out.emplace_back();
-      }
-      out[group].push_back(i);
-    }
-    return out;
+    return connectedComponents(cells);
   }
 };
 }  // namespace

@@ -2,6 +2,7 @@
 #ifndef SPATIAL_CHANGE_DETECTION_SRC_CLUSTERS_H
 #define SPATIAL_CHANGE_DETECTION_SRC_CLUSTERS_H
 
+#include <cstddef>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -12,6 +13,13 @@
 
 namespace spatial_change_detection
 {
+/**
+ * Connected components of the cells (pairwise disjoint, one grid) under the neighbour rule
+ * (touch or overlap on every axis, corners included), by union-find over cell ids: near-linear.
+ * Each component lists indices into cells. The `fast` algorithm's clustering.
+ */
+std::vector<std::vector<std::size_t>> connectedComponents(const std::vector<Cell>& cells);
+
 /// Cluster from cells (sorted here so that sums, hence results, do not depend on the algorithm).
 Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution);
 
