@@ -21,6 +21,7 @@ import numpy as np
 EVAL_DIR = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, EVAL_DIR)
 
+from scd_common.boxes import Box  # noqa: E402
 from scd_eval import bench, datasets, grid  # noqa: E402
 from scd_eval.scoring import outside_ambiguous, score_class  # noqa: E402
 from scd_eval.tools import Pipeline  # noqa: E402
@@ -29,15 +30,8 @@ NEAR_CHANGE_M = 0.15
 NEAR_PART_M = 0.10
 
 
-def box_distance(point, lo, hi):
-    """Euclidean distance from a point to an axis-aligned box (0 inside) [m]."""
-    p = np.asarray(point, float)
-    d = np.maximum(np.maximum(np.asarray(lo) - p, 0.0), p - np.asarray(hi))
-    return float(np.linalg.norm(d))
-
-
 def rack_parts(scene_path):
-    """[(part name, min, max)] world AABBs of the fixtures' primitives of a scene."""
+    """[(part name, Box)] world AABBs of the fixtures' primitives of a scene."""
     from scenario_sim.scene import corners, load_scene
     parts = []
     for obj in load_scene(scene_path).objects:
@@ -45,15 +39,15 @@ def rack_parts(scene_path):
             continue
         for prim in obj.primitives:
             c = corners(prim)
-            parts.append((f"{obj.id}/{prim.part}", c.min(axis=0), c.max(axis=0)))
+            parts.append((f"{obj.id}/{prim.part}", Box(c.min(axis=0), c.max(axis=0))))
     return parts
 
 
 def nearest(point, boxes):
-    """(name, distance) of the nearest of [(name, lo, hi)], or ('-', inf)."""
+    """(name, distance) of the nearest of [(name, Box)], or ('-', inf)."""
     best = ("-", float("inf"))
-    for name, lo, hi in boxes:
-        d = box_distance(point, lo, hi)
+    for name, box in boxes:
+        d = box.distance_to(point)
         if d < best[1]:
             best = (name, d)
     return best
@@ -64,14 +58,14 @@ def categorise(det, changes, matched_boxes, unmoving, parts, margin):
     for box in matched_boxes:
         if box.contains(det.center, margin):
             return "piece", box.id
-    name, d = nearest(det.center, [(b.id, b.min, b.max) for b in changes])
+    name, d = nearest(det.center, [(b.id, b) for b in changes])
     if d <= NEAR_CHANGE_M:
         return "near-change", f"{name} {d * 100:.0f} cm"
     part, dp = nearest(det.center, parts)
     if dp <= NEAR_PART_M:
         kind = part.split("/")[-1].split("_")[0]
         return kind, f"{part} {dp * 100:.0f} cm"
-    ub, du = nearest(det.center, [(b.id, b.min, b.max) for b in unmoving])
+    ub, du = nearest(det.center, [(b.id, b) for b in unmoving])
     if du <= NEAR_PART_M:
         return "unmoving", f"{ub} {du * 100:.0f} cm"
     return "other", f"{part} {dp * 100:.0f} cm"
@@ -148,7 +142,7 @@ def analyse(ds, pipe, label, verbose):
             for b in changes:
                 if b.id in matched_ids:
                     continue
-                near = sorted(((box_distance(c.center, b.min, b.max), c) for c in clusters),
+                near = sorted(((b.distance_to(c.center), c) for c in clusters),
                               key=lambda t: t[0])
                 why = "no cluster"
                 if near:

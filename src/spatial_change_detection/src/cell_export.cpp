@@ -25,11 +25,6 @@ std::string xyz(const CellPoint& p)
 {
   return number(p.center[0]) + " " + number(p.center[1]) + " " + number(p.center[2]);
 }
-
-int kindCode(Kind kind)
-{
-  return kind == Kind::Exceeding ? 0 : 1;
-}
 }  // namespace
 
 std::vector<CellPoint> inconsistentCellPoints(const DetectionResult& result, double resolution_m)
@@ -77,7 +72,7 @@ void writeCellsPly(const std::vector<CellPoint>& points, const std::string& fram
   {
     const std::uint32_t rgb = kindRgb(p.kind);
     out << xyz(p) << " " << ((rgb >> 16) & 0xFF) << " " << ((rgb >> 8) & 0xFF) << " " << (rgb & 0xFF) << " "
-        << kindCode(p.kind) << " " << p.cluster << " " << number(p.size_m) << "\n";
+        << int(kindCode(p.kind)) << " " << p.cluster << " " << number(p.size_m) << "\n";
   }
 }
 
@@ -91,7 +86,7 @@ void writeCellsPcd(const std::vector<CellPoint>& points, const std::string& fram
       << "COUNT 1 1 1 1 1 1 1\nWIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
       << points.size() << "\nDATA ascii\n";
   for (const CellPoint& p : points)
-    out << xyz(p) << " " << kindRgb(p.kind) << " " << kindCode(p.kind) << " " << p.cluster << " "
+    out << xyz(p) << " " << kindRgb(p.kind) << " " << int(kindCode(p.kind)) << " " << p.cluster << " "
         << number(p.size_m) << "\n";
 }
 

@@ -34,6 +34,11 @@ std::vector<CellPoint> inconsistentCellPoints(const DetectionResult& result, dou
 
 /// Colour of a kind as packed 0x00RRGGBB (PCL's rgb layout): red exceeding, blue missing.
 std::uint32_t kindRgb(Kind kind);
+/// The kind field of the exports: 0 exceeding, 1 missing (Kind's values, Inconsistency.msg's).
+inline std::uint8_t kindCode(Kind kind)
+{
+  return static_cast<std::uint8_t>(kind);
+}
 
 /**
  * ASCII PLY: vertex properties x y z (float), red green blue (uchar), kind (uchar, 0 exceeding,

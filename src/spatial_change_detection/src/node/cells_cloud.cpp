@@ -30,7 +30,7 @@ sensor_msgs::PointCloud2 toCloud(const std::vector<CellPoint>& points, const std
     *y = static_cast<float>(p.center[1]);
     *z = static_cast<float>(p.center[2]);
     *rgb = kindRgb(p.kind);
-    *kind = p.kind == Kind::Exceeding ? 0 : 1;
+    *kind = kindCode(p.kind);
     *cluster = p.cluster;
     *size = static_cast<float>(p.size_m);
     ++x, ++y, ++z, ++rgb, ++kind, ++cluster, ++size;

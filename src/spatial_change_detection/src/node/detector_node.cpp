@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <std_msgs/Float64.h>
@@ -198,8 +199,8 @@ bool DetectorNode::inputsUsable()
 void DetectorNode::runCycle()
 {
   const bool regions_mode = node_config_.mode == "regions";
-  const DetectionResult result = regions_mode ? detectRegionChanges(regions_.regions, *target_.tree, config_) :
-                                                detectOctreeChanges(*model_.tree, *target_.tree, config_);
+  DetectionResult result = regions_mode ? detectRegionChanges(regions_.regions, *target_.tree, config_) :
+                                          detectOctreeChanges(*model_.tree, *target_.tree, config_);
   if (!result.ok())
   {
     ROS_ERROR_THROTTLE(kThrottleS, "detection failed: %s", result.error.c_str());
@@ -214,15 +215,16 @@ void DetectorNode::runCycle()
   info.config = config_;
   inconsistencies_pub_.publish(toMsg(result, info));
   markers_pub_.publish(makeMarkers(result, info, regions_mode ? regions_.regions : std::vector<Region>{}));
-  cells_ = inconsistentCellPoints(result, info.resolution_m);
-  cells_header_ = info.header;
-  cells_unsent_ = true;
-  if (cells_pub_.getNumSubscribers() > 0)
-    publishCells();
   std_msgs::Float64 cycle;
   cycle.data = result.timing.total_s;
   cycle_time_pub_.publish(cycle);
   ROS_DEBUG("detection: %zu clusters in %.4f s", result.clusters.size(), result.timing.total_s);
+  last_result_ = std::move(result);
+  last_resolution_m_ = info.resolution_m;
+  cells_header_ = info.header;
+  cells_unsent_ = true;
+  if (cells_pub_.getNumSubscribers() > 0)
+    publishCells();
 }
 
 std::string DetectorNode::regionsFrame(const std::string& target_frame) const
@@ -234,7 +236,7 @@ std::string DetectorNode::regionsFrame(const std::string& target_frame) const
 
 void DetectorNode::publishCells()
 {
-  cells_pub_.publish(toCloud(cells_, cells_header_));
+  cells_pub_.publish(toCloud(inconsistentCellPoints(last_result_, last_resolution_m_), cells_header_));
   cells_unsent_ = false;
 }
 

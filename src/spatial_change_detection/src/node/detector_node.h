@@ -66,8 +66,10 @@ private:
   std::string regions_xml_;        ///< last seen regions params, to notice changes
   std::string searchable_frame_;   ///< frame of a searchable box loaded from file ("" = target frame)
   bool dirty_ = false;             ///< inputs or settings changed since the last cycle
-  // The last cycle's cells; the cloud is only built while someone listens (cells_unsent_ until then).
-  std::vector<CellPoint> cells_;
+  // The last cycle's result; its cells cloud is only built while someone listens (cells_unsent_
+  // until then).
+  DetectionResult last_result_;
+  double last_resolution_m_ = 0.0;
   std_msgs::Header cells_header_;
   bool cells_unsent_ = false;
 };
