@@ -6,8 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p bench/results
-exe=$(catkin_find --first-only spatial_change_detection bench_builder 2>/dev/null || true)
-[ -n "$exe" ] || exe=$(find "${CATKIN_DEVEL_PREFIX:-devel}" -path '*spatial_change_detection/bench_builder' -type f | head -1)
+exe=$(catkin_find --first-only scd_core bench_builder 2>/dev/null || true)
+[ -n "$exe" ] || exe=$(find "${CATKIN_DEVEL_PREFIX:-devel}" -path '*scd_core/bench_builder' -type f | head -1)
 [ -x "$exe" ] || { echo "run_builder.sh: bench_builder not built (build the workspace first)" >&2; exit 1; }
 "$exe" --frames "${FRAMES:-30}" --plain-frames "${PLAIN_FRAMES:-5}" --out bench/results/builder.md
 echo "run_builder.sh: wrote bench/results/builder.md" >&2

@@ -37,8 +37,8 @@ rosrun spatial_change_detection build_octree --bag "$out/after.bag" --out "$out/
 
 step "4. offline detection, both modes"
 rosrun wm_json_bridge wm_to_regions "$model" --out "$out/regions.yaml"
-rosrun spatial_change_detection detect --model "$out/before.ot" --target "$out/after.ot" --json "$out/octree_mode.json"
-rosrun spatial_change_detection detect --regions "$out/regions.yaml" --target "$out/after.ot" --json "$out/regions_mode.json"
+rosrun scd_core detect --model "$out/before.ot" --target "$out/after.ot" --json "$out/octree_mode.json"
+rosrun scd_core detect --regions "$out/regions.yaml" --target "$out/after.ot" --json "$out/regions_mode.json"
 scripts/demo/print_report.py "$out/octree_mode.json" "octree mode (before.ot vs after.ot)"
 scripts/demo/print_report.py "$out/regions_mode.json" "regions mode (World Model regions vs after.ot)"
 

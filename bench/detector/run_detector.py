@@ -17,7 +17,7 @@ RESULTS = os.path.join("bench", "results", "detector.md")
 
 def find_binary(name):
     for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
-        path = os.path.join(prefix, "lib", "spatial_change_detection", name)
+        path = os.path.join(prefix, "lib", "scd_core", name)
         if prefix and os.access(path, os.X_OK):
             return path
     sys.exit("run_detector: %s not found in CMAKE_PREFIX_PATH (build, then source devel/setup.bash)" % name)

@@ -150,7 +150,7 @@ class Pipeline:
 
         params: {DetectorConfig field: value} to override (None = the detector's defaults).
         """
-        exe, ident = self._tool("spatial_change_detection", "detect")
+        exe, ident = self._tool("scd_core", "detect")
         args = detect_args(params)
         inputs = {"target": file_hash(target)}
         for name, path in (("model", model), ("searchable", searchable), ("regions", regions)):

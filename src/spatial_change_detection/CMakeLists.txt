@@ -15,6 +15,7 @@ find_package(catkin REQUIRED COMPONENTS
   octomap_compat_msgs
   rosbag
   roscpp
+  scd_core
   scd_msgs
   sensor_msgs
   std_msgs
@@ -25,16 +26,15 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs
 )
 find_package(octomap REQUIRED)
-find_package(yaml-cpp REQUIRED)
 
 generate_dynamic_reconfigure_options(cfg/Detector.cfg cfg/OctreeBuilder.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES scd_core scd_ros_conversions scd_builder scd_builder_ros
+  LIBRARIES scd_ros_conversions scd_builder_ros
   CATKIN_DEPENDS
     diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters
-    octomap_compat_msgs rosbag roscpp scd_msgs sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
+    octomap_compat_msgs rosbag roscpp scd_core scd_msgs sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
   DEPENDS OCTOMAP
 )
 

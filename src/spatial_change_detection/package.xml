@@ -20,6 +20,7 @@
   <depend>octomap_compat_msgs</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>
+  <depend>scd_core</depend>
   <depend>scd_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
@@ -28,7 +29,6 @@
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
-  <depend>yaml-cpp</depend>
 
   <test_depend>genpy</test_depend>
   <test_depend>octomap_file_tools</test_depend>
@@ -38,7 +38,6 @@
   <test_depend>scenario_sim</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>libpcl-all-dev</test_depend>
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>scd_common</test_depend>

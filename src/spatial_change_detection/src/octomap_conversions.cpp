@@ -1,6 +1,6 @@
 #include "spatial_change_detection/octomap_conversions.h"
 
-#include "spatial_change_detection/octree_io.h"
+#include "scd_core/octree_io.h"
 
 namespace spatial_change_detection
 {

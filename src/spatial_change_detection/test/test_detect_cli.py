@@ -15,7 +15,7 @@ ROOM = ((0.0, 0.0, 0.0), (2.0, 2.0, 2.0))
 
 def find_detect():
     for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
-        candidate = os.path.join(prefix, "lib", "spatial_change_detection", "detect")
+        candidate = os.path.join(prefix, "lib", "scd_core", "detect")
         if prefix and os.access(candidate, os.X_OK):
             return candidate
     raise AssertionError("detect executable not found in CMAKE_PREFIX_PATH; build and source devel/setup.bash")

@@ -4,7 +4,7 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
-#include "leaf_set.h"
+#include "scd_core/testing/leaf_set.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
 #include <cstdint>

@@ -16,7 +16,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "spatial_change_detection/builder/cloud_conversion.h"
-#include "spatial_change_detection/builder/depth_to_points.h"
+#include "scd_core/builder/depth_to_points.h"
 
 namespace spatial_change_detection
 {

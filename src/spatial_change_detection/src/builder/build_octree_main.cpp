@@ -9,9 +9,9 @@
 #include <ros/time.h>
 
 #include "spatial_change_detection/builder/bag_integration.h"
-#include "spatial_change_detection/builder/builder_params.h"
-#include "spatial_change_detection/octree_io.h"
-#include "spatial_change_detection/builder/searchable_space.h"
+#include "scd_core/builder/builder_params.h"
+#include "scd_core/octree_io.h"
+#include "scd_core/builder/searchable_space.h"
 
 namespace sb = spatial_change_detection::builder;
 
@@ -93,11 +93,7 @@ sb::IntegratorConfig makeConfig(const Args& a)
     c.carve_stop_before_endpoint_m = std::stod(a.carve_stop);
   if (!a.searchable.empty())
   {
-    const sb::SearchableSpace s = sb::loadSearchableSpace(a.searchable);
-    if (s.frame_id != a.source.frame_id)
-      throw std::invalid_argument("searchable space is in frame '" + s.frame_id + "', the map in '" +
-                                  a.source.frame_id + "'");
-    c.crop = s.box.grown(crop_margin_m);
+    c.crop = sb::loadSearchableCropBox(a.searchable, a.source.frame_id).grown(crop_margin_m);
   }
   c.validate();
   return c;

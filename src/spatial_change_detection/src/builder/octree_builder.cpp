@@ -4,11 +4,11 @@
 
 #include <octomap_compat_msgs/Octomap.h>
 
-#include "spatial_change_detection/builder/box_clear.h"
+#include "scd_core/builder/box_clear.h"
 #include "spatial_change_detection/builder/changed_cells_cloud.h"
 #include "spatial_change_detection/builder/cloud_conversion.h"
 #include "spatial_change_detection/builder/occupancy_markers.h"
-#include "spatial_change_detection/octree_io.h"
+#include "scd_core/octree_io.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
 namespace spatial_change_detection

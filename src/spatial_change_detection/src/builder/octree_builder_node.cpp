@@ -2,7 +2,7 @@
 #include <ros/ros.h>
 
 #include "spatial_change_detection/builder/octree_builder.h"
-#include "spatial_change_detection/builder/ros_param_source.h"
+#include "ros_param_source.h"
 
 int main(int argc, char** argv)
 {

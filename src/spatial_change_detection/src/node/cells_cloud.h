@@ -7,7 +7,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Header.h>
 
-#include "spatial_change_detection/cell_export.h"
+#include "scd_core/cell_export.h"
 
 namespace spatial_change_detection
 {

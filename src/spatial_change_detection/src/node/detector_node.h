@@ -15,10 +15,10 @@
 #include <std_srvs/Trigger.h>
 
 #include "spatial_change_detection/DetectorConfig.h"
-#include "spatial_change_detection/cell_export.h"
-#include "spatial_change_detection/detection.h"
-#include "spatial_change_detection/regions_io.h"
-#include "spatial_change_detection/ros_params.h"
+#include "scd_core/cell_export.h"
+#include "scd_core/detection.h"
+#include "scd_core/regions_io.h"
+#include "ros_params.h"
 
 namespace spatial_change_detection
 {

@@ -9,7 +9,7 @@
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "spatial_change_detection/detection.h"
+#include "scd_core/detection.h"
 
 namespace spatial_change_detection
 {

@@ -1,7 +1,8 @@
-#include "spatial_change_detection/ros_params.h"
+#include "ros_params.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace spatial_change_detection
 {

@@ -60,7 +60,7 @@ class BuilderPipelineTest(unittest.TestCase):
         self.run_checked(['roslaunch', os.path.join(WS, 'launch', 'build_octree.launch'), 'bag:=' + bag,
                           'save_path:=' + tree, 'save_on_exit:=true', 'exit_at_end:=true', 'resolution:=0.02'], 150)
         self.assertTrue(os.path.exists(tree), 'the builder did not save on exit')
-        out = self.run_checked([executable('spatial_change_detection', 'octree_truth_iou'), tree,
+        out = self.run_checked([executable('scd_core', 'octree_truth_iou'), tree,
                                 bag[:-4] + '_truth.yaml'], 60)
         values = dict(re.findall(r'(\w+) ([0-9.]+)', out))
         sys.stderr.write('pipeline: %s\n' % out.strip().splitlines()[-1])

@@ -11,7 +11,8 @@ PARAMS = {p["name"]: p for p in OctreeBuilderConfig.config_description["paramete
 
 
 def test_cfg_names_are_the_sensor_model_params_the_node_reads():
-    with open(os.path.join(HERE, "..", "..", "src", "builder", "builder_params.cpp")) as f:
+    # The params are read in the ROS-free core (scd_core), the .cfg is the node package's.
+    with open(os.path.join(ROOT, "src", "scd_core", "src", "builder", "builder_params.cpp")) as f:
         read = set(re.findall(r'"sensor_model/(\w+)"', f.read()))
     assert read, "no sensor_model params found in builder_params.cpp"
     assert set(PARAMS) == read

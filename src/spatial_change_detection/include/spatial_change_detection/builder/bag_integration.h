@@ -12,7 +12,7 @@
 
 #include <octomap/OcTree.h>
 
-#include "spatial_change_detection/builder/fast_integrator.h"
+#include "scd_core/builder/fast_integrator.h"
 
 namespace spatial_change_detection
 {

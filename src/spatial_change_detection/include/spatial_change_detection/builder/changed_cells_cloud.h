@@ -12,7 +12,7 @@
 #include <ros/time.h>
 #include <sensor_msgs/PointCloud2.h>
 
-#include "spatial_change_detection/builder/fast_integrator.h"
+#include "scd_core/builder/fast_integrator.h"
 
 namespace spatial_change_detection
 {

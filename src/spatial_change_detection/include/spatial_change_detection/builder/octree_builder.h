@@ -35,8 +35,8 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "spatial_change_detection/OctreeBuilderConfig.h"
-#include "spatial_change_detection/builder/builder_params.h"
-#include "spatial_change_detection/builder/fast_integrator.h"
+#include "scd_core/builder/builder_params.h"
+#include "scd_core/builder/fast_integrator.h"
 
 namespace spatial_change_detection
 {

@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.10)
+project(scd_core)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# The core's promise: another project can take it without ROS. Checked at configure time, so a
+# ROS include in a public header fails the build, not a review.
+file(GLOB_RECURSE SCD_CORE_HEADERS "${PROJECT_SOURCE_DIR}/include/*.h")
+foreach(header ${SCD_CORE_HEADERS})
+  file(STRINGS "${header}" ros_includes REGEX "#include [<\"](ros|rosbag|tf2[a-z_]*|[a-z_]+_msgs|dynamic_reconfigure|message_filters|xmlrpcpp)/")
+  if(ros_includes)
+    message(FATAL_ERROR "${header} includes ROS (${ros_includes}); scd_core headers must stay ROS-free")
+  endif()
+endforeach()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME} scd_builder
+  DEPENDS OCTOMAP YAML_CPP
+)
+
+include_directories(include ${OCTOMAP_INCLUDE_DIRS})
+
+# Comparison, clustering, regions, octree files.
+add_library(${PROJECT_NAME}
+  src/algorithm_fast.cpp
+  src/algorithm_thesis.cpp
+  src/bounding_box.cpp
+  src/cell.cpp
+  src/cell_export.cpp
+  src/clusters.cpp
+  src/detection.cpp
+  src/detection_config.cpp
+  src/octree_io.cpp
+  src/regions_io.cpp
+  src/registration.cpp
+  src/visibility.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+# The octree builder's core: integrator, depth -> points, searchable-space file, parameters.
+add_library(scd_builder
+  src/builder/box_clear.cpp
+  src/builder/builder_params.cpp
+  src/builder/depth_to_points.cpp
+  src/builder/fast_integrator.cpp
+  src/builder/integrator_config.cpp
+  src/builder/morton_update.cpp
+  src/builder/searchable_space.cpp
+  src/builder/yaml_param_source.cpp
+)
+target_link_libraries(scd_builder ${PROJECT_NAME} ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
+
+# Offline CLI: rosrun scd_core detect --model M.bt --target T.bt --json out.json
+add_executable(scd_detect
+  src/cli/cli_options.cpp
+  src/cli/detect_app.cpp
+  src/cli/detect_main.cpp
+  src/cli/result_json.cpp
+)
+set_target_properties(scd_detect PROPERTIES OUTPUT_NAME detect)
+target_link_libraries(scd_detect ${PROJECT_NAME})
+
+# Benchmarks (bench/run_detector.sh, bench/run_builder.sh, bench/builder/carve_stop.sh at the
+# workspace root) and the built-tree check against scenario_sim's truth (the pipeline rostest).
+add_executable(scd_bench_scenes bench/detector/make_scenes.cpp bench/detector/synthetic_scene.cpp)
+target_link_libraries(scd_bench_scenes ${PROJECT_NAME})
+add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/synthetic_rack.cpp)
+target_link_libraries(bench_builder scd_builder)
+add_executable(octree_flips src/builder/bench/octree_flips.cpp)
+target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
+add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
+target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+install(TARGETS bench_builder octree_flips octree_truth_iou scd_bench_scenes scd_builder ${PROJECT_NAME} scd_detect
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/
+  DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  # Debian's catkin links gtest without its main(); our tests use the stock one.
+  function(core_add_gtest name)
+    catkin_add_gtest(${name} ${ARGN})
+    target_link_libraries(${name} GTest::gtest_main)
+  endfunction()
+
+  core_add_gtest(scd_test_core
+    test/test_core_io.cpp
+    test/test_detection_octree.cpp
+    test/test_detection_regions.cpp
+    test/test_fast_vs_thesis.cpp
+    test/test_registration_and_centre.cpp
+    test/test_robustness.cpp
+    test/test_visibility.cpp
+  )
+  target_link_libraries(scd_test_core ${PROJECT_NAME})
+
+  # PCL's own readers check that the exported PLY/PCD files are what viewers read.
+  find_package(PCL REQUIRED COMPONENTS common io)
+  core_add_gtest(scd_test_cell_export test/test_cell_export.cpp)
+  target_include_directories(scd_test_cell_export SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(scd_test_cell_export ${PROJECT_NAME} ${PCL_LIBRARIES})
+
+  core_add_gtest(scd_test_builder_core
+    test/builder/test_box_clear.cpp
+    test/builder/test_builder_inputs.cpp
+    test/builder/test_fast_integrator.cpp
+    test/builder/test_integrator_changes.cpp
+    test/builder/test_morton_update.cpp
+  )
+  target_compile_definitions(scd_test_builder_core PRIVATE
+    SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
+  target_link_libraries(scd_test_builder_core scd_builder)
+endif()

@@ -1,0 +1,387 @@
+// `fast`: the ratio test by one walk over both trees together (each node of one tree with the
+// node of the other on the same cube; subtrees unknown in the other are skipped); its clustering
+// is connectedComponents() in clusters.cpp (union-find over cell ids).
+// Comparison is O(N + M) node visits, clustering O(N * 26 * depths present). The tolerance ring
+// (only for cells the ratio test flags) is one descent per cell over integer key ranges from the
+// smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "scd_core/algorithm.h"
+
+#include "clusters.h"
+
+namespace spatial_change_detection
+{
+namespace
+{
+void countSubtree(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const EvidenceRule& rule,
+                  OverlapCount* count)
+{
+  if (!tree.nodeHasChildren(node))
+  {
+    const Evidence evidence = rule.classify(tree.isNodeOccupied(node), node->getLogOdds());
+    count->known += evidence != Evidence::None ? 1 : 0;
+    count->occupied += evidence == Evidence::Occupied ? 1 : 0;
+    return;
+  }
+  for (unsigned pos = 0; pos < 8; ++pos)
+  {
+    if (tree.nodeChildExists(node, pos))
+      countSubtree(tree, tree.getNodeChild(node, pos), rule, count);
+  }
+}
+
+OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query, const EvidenceRule& rule)
+{
+  OverlapCount count;
+  const octomap::OcTreeNode* node = tree.getRoot();
+  if (!node)
+    return count;
+  const octomap::OcTreeKey key = query.minKey();
+  for (int depth = 0; depth < query.depth; ++depth)
+  {
+    if (!tree.nodeHasChildren(node))
+      break;  // a coarser leaf covers the whole query cell
+    const unsigned pos = octomap::computeChildIdx(key, kMaxDepth - 1 - depth);
+    if (!tree.nodeChildExists(node, pos))
+      return count;  // unknown space
+    node = tree.getNodeChild(node, pos);
+  }
+  countSubtree(tree, node, rule, &count);
+  return count;
+}
+
+/// countUnder, continued from `node`: the node of `tree` at depth `node_depth` that covers
+/// `query` (or a coarser leaf covering it).
+OverlapCount countBelow(const octomap::OcTree& tree, const octomap::OcTreeNode* node, int node_depth,
+                        const Cell& query, const EvidenceRule& rule)
+{
+  OverlapCount count;
+  const octomap::OcTreeKey key = query.minKey();
+  for (int depth = node_depth; depth < query.depth; ++depth)
+  {
+    if (!tree.nodeHasChildren(node))
+      break;
+    const unsigned pos = octomap::computeChildIdx(key, kMaxDepth - 1 - depth);
+    if (!tree.nodeChildExists(node, pos))
+      return count;
+    node = tree.getNodeChild(node, pos);
+  }
+  countSubtree(tree, node, rule, &count);
+  return count;
+}
+
+/**
+ * ratioContradicted as one walk over both trees: each node of `tree` goes with the node of
+ * `other` on the same cube (or the coarser leaf of `other` covering it). Subtrees with no node in
+ * `other` (unknown there: no evidence) are skipped, and no query descends from the root; the
+ * counts are countUnder's, so the cells are the default composition's. Visits each node of
+ * either tree at most once (plus the clip pieces' short descents).
+ */
+class JointWalk
+{
+public:
+  JointWalk(const octomap::OcTree& tree, const octomap::OcTree& other, const BoundingBox* clip,
+            const EvidenceRule& rule, double ratio)
+    : tree_(tree), other_(other), clip_(clip), rule_(rule), ratio_(ratio), resolution_(tree.getResolution())
+  {
+  }
+
+  std::vector<Cell> run()
+  {
+    if (tree_.getRoot() && other_.getRoot())
+    {
+      Cell root;
+      root.depth = 0;
+      visit(tree_.getRoot(), other_.getRoot(), 0, root);
+    }
+    return take();
+  }
+
+  /// The cells found so far, sorted.
+  std::vector<Cell> take()
+  {
+    std::sort(found_.begin(), found_.end());
+    return std::move(found_);
+  }
+
+  bool inClip(const Cell& cell) const { return !clip_ || cell.box(resolution_).overlaps(*clip_); }
+
+  /// The walk from `node` (on `cell`) down, with `peer` the node of `other` at depth `peer_depth`
+  /// on or around the cube.
+  void visit(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  {
+    if (!inClip(cell))
+      return;
+    if (!tree_.nodeHasChildren(node))
+    {
+      leaf(node, peer, peer_depth, cell);
+      return;
+    }
+    const bool peer_is_leaf = !other_.nodeHasChildren(peer);
+    if (peer_is_leaf && !leafMayContradict(peer))
+      return;  // every cell below counts just this leaf, so none is contradicted
+    for (unsigned pos = 0; pos < 8; ++pos)
+    {
+      if (!tree_.nodeChildExists(node, pos))
+        continue;
+      if (peer_is_leaf)
+      {
+        visit(tree_.getNodeChild(node, pos), peer, peer_depth, cell.child(static_cast<int>(pos)));
+      }
+      else if (other_.nodeChildExists(peer, pos))
+      {
+        visit(tree_.getNodeChild(node, pos), other_.getNodeChild(peer, pos), cell.depth + 1,
+              cell.child(static_cast<int>(pos)));
+      }
+      // else: unknown in `other`, so every count below is 0 and nothing there is contradicted
+    }
+  }
+
+private:
+
+  /// Whether a count of this one leaf of `other` ({1, 0}, {1, 1} or {0, 0}) can fail the ratio test.
+  bool leafMayContradict(const octomap::OcTreeNode* leaf) const
+  {
+    OverlapCount count;
+    countSubtree(other_, leaf, rule_, &count);
+    return contradicts(count, ratio_);
+  }
+
+  void leaf(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  {
+    Cell leaf = cell;
+    leaf.occupied = tree_.isNodeOccupied(node);
+    leaf.log_odds = node->getLogOdds();
+    if (rule_.classify(leaf) != Evidence::Occupied)
+      return;
+    if (!clip_)
+    {
+      check(leaf, peer, peer_depth);
+      return;
+    }
+    pieces_.clear();
+    clipCell(leaf, *clip_, resolution_, &pieces_);
+    for (const Cell& piece : pieces_)
+      check(piece, peer, peer_depth);
+  }
+
+  void check(const Cell& cell, const octomap::OcTreeNode* peer, int peer_depth)
+  {
+    if (contradicts(countBelow(other_, peer, peer_depth, cell, rule_), ratio_))
+      found_.push_back(cell);
+  }
+
+  const octomap::OcTree& tree_;
+  const octomap::OcTree& other_;
+  const BoundingBox* clip_;
+  const EvidenceRule rule_;
+  const double ratio_;
+  const double resolution_;
+  std::vector<Cell> pieces_;  ///< scratch: one leaf cut to the clip box
+  std::vector<Cell> found_;
+};
+
+/**
+ * Both directions' JointWalks in one: while both trees have inner nodes on a cube, each pair is
+ * visited once instead of once per direction; from the first leaf (or clip boundary) down, each
+ * walk goes on alone exactly as it would have from there.
+ */
+void visitBoth(const octomap::OcTree& target, const octomap::OcTree& model, const octomap::OcTreeNode* a,
+               const octomap::OcTreeNode* b, const Cell& cell, JointWalk* exceeding, JointWalk* missing)
+{
+  if (!exceeding->inClip(cell) || !missing->inClip(cell) || !target.nodeHasChildren(a) || !model.nodeHasChildren(b))
+  {
+    exceeding->visit(a, b, cell.depth, cell);
+    missing->visit(b, a, cell.depth, cell);
+    return;
+  }
+  for (unsigned pos = 0; pos < 8; ++pos)
+  {
+    // A child on one side only is unknown on the other: neither walk goes there.
+    if (target.nodeChildExists(a, pos) && model.nodeChildExists(b, pos))
+      visitBoth(target, model, target.getNodeChild(a, pos), model.getNodeChild(b, pos),
+                cell.child(static_cast<int>(pos)), exceeding, missing);
+  }
+}
+
+/// Inclusive ranges of finest-voxel keys per axis.
+struct KeyRange
+{
+  std::array<std::int64_t, 3> lo, hi;
+};
+
+KeyRange rangeOf(const Cell& cell)
+{
+  KeyRange range;
+  const int shift = kMaxDepth - cell.depth;
+  for (int i = 0; i < 3; ++i)
+  {
+    range.lo[i] = static_cast<std::int64_t>(cell.index[i]) << shift;
+    range.hi[i] = range.lo[i] + (std::int64_t{ 1 } << shift) - 1;
+  }
+  return range;
+}
+
+bool intersects(const KeyRange& a, const KeyRange& b)
+{
+  for (int i = 0; i < 3; ++i)
+    if (a.hi[i] < b.lo[i] || b.hi[i] < a.lo[i])
+      return false;
+  return true;
+}
+
+bool inside(const KeyRange& inner, const KeyRange& outer)
+{
+  for (int i = 0; i < 3; ++i)
+    if (inner.lo[i] < outer.lo[i] || inner.hi[i] > outer.hi[i])
+      return false;
+  return true;
+}
+
+/**
+ * True if a leaf under `node` (the cube `cell`) that the tree classifies occupied intersects
+ * `grown` but not `query`. Descends only into nodes that intersect `grown` and are not inside
+ * `query` (their leaves all overlap the query), so it visits O(depth + ring voxels) nodes.
+ */
+bool occupiedInRing(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const Cell& cell,
+                    const KeyRange& grown, const KeyRange& query)
+{
+  const KeyRange range = rangeOf(cell);
+  if (!intersects(range, grown) || inside(range, query))
+    return false;
+  if (!tree.nodeHasChildren(node))
+    return !intersects(range, query) && tree.isNodeOccupied(node);
+  for (unsigned pos = 0; pos < 8; ++pos)
+  {
+    if (tree.nodeChildExists(node, pos) &&
+        occupiedInRing(tree, tree.getNodeChild(node, pos), cell.child(static_cast<int>(pos)), grown, query))
+      return true;
+  }
+  return false;
+}
+
+bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_voxels)
+{
+  const octomap::OcTreeNode* root = tree.getRoot();
+  if (!root)
+    return false;
+  const KeyRange cell = rangeOf(query);
+  KeyRange grown = cell;
+  for (int i = 0; i < 3; ++i)
+  {
+    grown.lo[i] -= ring_voxels;
+    grown.hi[i] += ring_voxels;
+  }
+  // Start at the smallest node containing all of `grown` (what lies outside it cannot
+  // intersect): its ancestors have 8 children to test per level and contain the query, so they
+  // never answer.
+  Cell start;
+  start.depth = 0;
+  const octomap::OcTreeNode* node = root;
+  while (start.depth < kMaxDepth)
+  {
+    const int shift = kMaxDepth - 1 - start.depth;
+    int pos = 0;
+    bool common = true;
+    for (int i = 0; i < 3 && common; ++i)
+    {
+      common = grown.lo[i] >= 0 && grown.hi[i] < (std::int64_t{ 1 } << kMaxDepth) &&
+               (grown.lo[i] >> shift) == (grown.hi[i] >> shift);
+      pos |= static_cast<int>((grown.lo[i] >> shift) & 1) << i;
+    }
+    if (!common)
+      break;
+    if (!tree.nodeHasChildren(node))
+      return false;  // a leaf containing the query: overlaps it, so it is not in the ring
+    if (!tree.nodeChildExists(node, static_cast<unsigned>(pos)))
+      return false;  // unknown around the query
+    node = tree.getNodeChild(node, static_cast<unsigned>(pos));
+    start = start.child(pos);
+  }
+  return occupiedInRing(tree, node, start, grown, cell);
+}
+
+class FastAlgorithm : public DetectionAlgorithm
+{
+public:
+  Algorithm kind() const override { return Algorithm::Fast; }
+
+  std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                          const EvidenceRule& rule) const override
+  {
+    std::vector<OverlapCount> counts;
+    counts.reserve(queries.size());
+    for (const Cell& query : queries)
+      counts.push_back(countUnder(other, query, rule));
+    return counts;
+  }
+
+  std::vector<Cell> ratioContradicted(const octomap::OcTree& tree, const octomap::OcTree& other,
+                                      const BoundingBox* clip, const EvidenceRule& rule, double ratio) const override
+  {
+    return JointWalk(tree, other, clip, rule, ratio).run();
+  }
+
+  void ratioContradictedBoth(const octomap::OcTree& model, const octomap::OcTree& target, const BoundingBox* clip,
+                             const EvidenceRule& rule, double exceeding_ratio, double missing_ratio,
+                             std::vector<Cell>* exceeding, std::vector<Cell>* missing) const override
+  {
+    JointWalk exceeding_walk(target, model, clip, rule, exceeding_ratio);
+    JointWalk missing_walk(model, target, clip, rule, missing_ratio);
+    if (target.getRoot() && model.getRoot())
+    {
+      Cell root;
+      root.depth = 0;
+      visitBoth(target, model, target.getRoot(), model.getRoot(), root, &exceeding_walk, &missing_walk);
+    }
+    *exceeding = exceeding_walk.take();
+    *missing = missing_walk.take();
+  }
+
+  std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
+                                   int ring_voxels) const override
+  {
+    std::vector<bool> nearby(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      nearby[i] = occupiedInRing(other, queries[i], ring_voxels);
+    return nearby;
+  }
+
+  std::vector<OverlapCount> countInBoxes(const std::vector<BoundingBox>& boxes, const octomap::OcTree& tree,
+                                         const EvidenceRule& rule) const override
+  {
+    std::vector<OverlapCount> counts(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+    {
+      forEachLeaf(tree, &boxes[i], [&](const Cell& leaf) {
+        const Evidence evidence = rule.classify(leaf);
+        counts[i].known += evidence != Evidence::None ? 1 : 0;
+        counts[i].occupied += evidence == Evidence::Occupied ? 1 : 0;
+      });
+    }
+    return counts;
+  }
+
+  std::vector<std::vector<std::size_t>> cluster(const std::vector<Cell>& cells, double /*resolution*/) const override
+  {
+    return connectedComponents(cells);
+  }
+};
+}  // namespace
+
+std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm()
+{
+  return std::make_unique<FastAlgorithm>();
+}
+
+std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm)
+{
+  return algorithm == Algorithm::Thesis ? makeThesisAlgorithm() : makeFastAlgorithm();
+}
+
+}  // namespace spatial_change_detection

@@ -1,0 +1,27 @@
+/**
+ * @file synthetic_rack.h
+ * @brief Depth frames of a rack-like scene (posts, shelves, small boxes, floor, back wall), ray cast
+ *        in C++ for the builder benchmark: realistic ray lengths and endpoint densities.
+ */
+#ifndef SCD_CORE_BENCH_SYNTHETIC_RACK_H
+#define SCD_CORE_BENCH_SYNTHETIC_RACK_H
+
+#include <octomap/Pointcloud.h>
+
+namespace bench
+{
+/** A camera frame: the cloud in the world frame and the sensor origin. */
+struct Frame
+{
+  octomap::Pointcloud points;
+  octomap::point3d origin;
+};
+
+/**
+ * Renders frame i of n of a sideways sweep in front of the rack (58 x 45 deg FoV, 0.5-3.5 m,
+ * axial noise 1.2 mm + 1.9 mm (z - 0.4)^2), points transformed to the world frame.
+ */
+Frame renderRackFrame(int width, int height, int i, int n);
+}  // namespace bench
+
+#endif  // SCD_CORE_BENCH_SYNTHETIC_RACK_H

@@ -1,0 +1,401 @@
+#include "scd_core/builder/fast_integrator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unordered_set>
+
+#include "morton_update.h"
+#include "ray_caster.h"
+#include "voxel_marks.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+namespace
+{
+// 64 Mi one-byte cells (x, y extents rounded up to powers of two): e.g. 10 x 10 x 5 m at 2 cm.
+// Scans spanning more use the (slower) hash map.
+constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
+// Rays a casting thread takes at a time: a few image rows at 640 px.
+constexpr std::size_t kRaysPerChunk = 2048;
+
+bool finite(const octomap::point3d& p)
+{
+  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeKey& k)
+{
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    (*lo)[i] = std::min((*lo)[i], k[i]);
+    (*hi)[i] = std::max((*hi)[i], k[i]);
+  }
+}
+}  // namespace
+
+/**
+ * One thread's list, alone on its cache line(s): threads push to their lists at the same time, and
+ * list headers side by side would bounce one cache line between the cores on every push.
+ */
+template <class T>
+struct alignas(64) PerThread
+{
+  T list;
+};
+
+/** Per-scan lists, kept between scans so a scan allocates (and page-faults) nothing new. */
+struct ScanBuffers
+{
+  struct Ray
+  {
+    octomap::point3d end;
+    octomap::OcTreeKey key_end;
+  };
+  std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
+  std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
+  std::vector<Ray> rays;                      // deduplicated rays to cast
+  std::vector<octomap::OcTreeKey> occupied;
+  std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
+  std::vector<PerThread<std::vector<std::int64_t>>> free;   // per thread: mark indices of newly free voxels
+  std::vector<PerThread<std::vector<std::uint64_t>>> parts;  // per thread: sorted update codes
+  std::vector<std::uint64_t> codes, merged, scratch;
+
+  void clear()
+  {
+    near_keys.clear();
+    far_keys.clear();
+    rays.clear();
+    occupied.clear();
+    touched.clear();
+  }
+};
+
+namespace
+{
+/** The per-scan work, on either mark store (dense grid or hash map). */
+struct Scan
+{
+  using Ray = ScanBuffers::Ray;
+  const octomap::OcTree& tree;
+  octomap::point3d origin;
+  octomap::OcTreeKey key_origin;
+  double max_range;    // < 0: unlimited
+  double carve_stop;   // [m] free carving ends this far before each endpoint
+  KeyBox crop;
+  bool crop_enabled;
+  ScanBuffers& buf;
+  std::size_t endpoint_voxels = 0;  // distinct endpoint voxels (incl. those too close to carve)
+
+  Ray cutRay(const octomap::point3d& endpoint) const
+  {
+    const octomap::point3d direction = (endpoint - origin).normalized();
+    Ray r;
+    r.end = origin + direction * float(max_range);
+    r.key_end = tree.coordToKey(r.end);
+    return r;
+  }
+
+  /** The ray to an in-range endpoint voxel's centre, shortened by carve_stop. @return false: nothing to carve. */
+  bool endpointRay(const octomap::point3d& centre, const octomap::OcTreeKey& k, Ray* r) const
+  {
+    if (carve_stop <= 0.)
+    {
+      *r = { centre, k };
+      return true;
+    }
+    const octomap::point3d d = centre - origin;
+    const double length = d.norm();
+    if (length <= carve_stop)
+      return false;
+    r->end = origin + d * float(1. - carve_stop / length);
+    r->key_end = tree.coordToKey(r->end);
+    return true;
+  }
+
+  /** Deduplicates endpoints and cut rays; marks occupied voxels. Single-threaded. */
+  template <class Marks>
+  void dedupe(Marks& marks)
+  {
+    for (const octomap::OcTreeKey& k : buf.near_keys)
+    {
+      const auto i = marks.index(k);
+      if (marks.setBits(i, kMarkEndpointSeen) & kMarkEndpointSeen)
+        continue;
+      buf.touched.push_back(i);
+      ++endpoint_voxels;
+      // Like insertPointCloud(discretize = true): the ray goes to the voxel centre.
+      const octomap::point3d centre = tree.keyToCoord(k);
+      if (max_range < 0. || (centre - origin).norm() <= max_range)
+      {
+        if (crop.contains(k))
+        {
+          marks.setBits(i, kMarkOccupied);
+          buf.occupied.push_back(k);
+        }
+        Ray r;
+        if (endpointRay(centre, k, &r))
+          buf.rays.push_back(r);
+      }
+      else
+        buf.rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
+    }
+    // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
+    std::unordered_set<std::uint64_t> far_seen;
+    for (const octomap::OcTreeKey& k : buf.far_keys)
+      if (far_seen.insert(packKey(k)).second)
+      {
+        buf.rays.push_back(cutRay(tree.keyToCoord(k)));
+        ++endpoint_voxels;
+      }
+  }
+
+  /**
+   * Casts rays[first, last); appends the mark indices of newly free voxels to *free_indices.
+   * Kept out of line so castAll's chunk loop does not change how the traversal compiles (its
+   * instruction count per scan, checked with callgrind, is the same as before the chunking).
+   */
+  template <class Marks>
+  __attribute__((noinline)) void cast(Marks& marks, std::size_t first, std::size_t last,
+                                      std::vector<std::int64_t>* free_indices) const
+  {
+    GridStrides grid;
+    marks.strides(grid.strides);
+    grid.origin_index = marks.index(key_origin);
+    const auto visit = [&](std::int64_t i) {
+      if (marks.markFree(i))
+        free_indices->push_back(i);
+    };
+    const std::vector<Ray>& rays = buf.rays;
+    for (std::size_t r = first; r < last; ++r)
+    {
+      const Ray& ray = rays[r];
+      grid.end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
+      if (crop_enabled)
+        castRay<true>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
+      else
+        castRay<false>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
+    }
+  }
+};
+
+/**
+ * Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks.
+ * Threads take chunks of kRaysPerChunk consecutive rays (rays are in image order: a few image
+ * rows), so neighbouring rays, which cross mostly the same voxels, are cast by the same thread and
+ * the threads rarely write the same cache lines of the marks (interleaved rays did, all the time);
+ * taking chunks as they go balances long and short rays.
+ */
+template <class Marks>
+void castAll(const Scan& scan, Marks& marks, int n)
+{
+  auto& free = scan.buf.free;
+  free.resize(n);
+  for (auto& f : free)
+    f.list.clear();
+  const std::size_t num_rays = scan.buf.rays.size();
+  std::atomic<std::size_t> next{ 0 };
+  const auto work = [&](int t) {
+    while (true)
+    {
+      const std::size_t first = next.fetch_add(kRaysPerChunk, std::memory_order_relaxed);
+      if (first >= num_rays)
+        return;
+      scan.cast(marks, first, std::min(first + kRaysPerChunk, num_rays), &free[t].list);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < n; ++t)
+    threads.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : threads)
+    t.join();
+}
+
+/** Turns one thread's free voxels (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
+template <class Marks>
+void sortedCodes(const std::vector<std::int64_t>& free_indices, const std::vector<octomap::OcTreeKey>* occupied,
+                 Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
+{
+  codes->clear();
+  codes->reserve(free_indices.size() + (occupied ? occupied->size() : 0));
+  for (std::int64_t i : free_indices)
+  {
+    codes->push_back(updateCode(marks.keyOf(i), false));
+    marks.clear(i);
+  }
+  if (occupied)
+    for (const octomap::OcTreeKey& k : *occupied)
+      codes->push_back(updateCode(k, true));
+  sortCodes(codes, scratch);
+}
+
+/** Builds the sorted update codes (per thread, then merged) into buf.codes and leaves the marks all zero again. */
+template <class Marks>
+void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* stats)
+{
+  ScanBuffers& buf = scan.buf;
+  const std::size_t n = buf.free.size();
+  buf.parts.resize(n);
+  std::vector<std::thread> threads;
+  std::vector<PerThread<std::vector<std::uint64_t>>> scratch(n > 1 ? n - 1 : 0);
+  for (std::size_t t = 1; t < n; ++t)
+  {
+    if (parallel)
+      threads.emplace_back(
+          [&, t] { sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &scratch[t - 1].list); });
+    else
+      sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &buf.scratch);
+  }
+  sortedCodes(buf.free[0].list, &buf.occupied, marks, &buf.parts[0].list, &buf.scratch);
+  for (std::thread& t : threads)
+    t.join();
+  for (auto i : buf.touched)
+    marks.clear(i);
+  buf.codes.swap(buf.parts[0].list);
+  for (std::size_t t = 1; t < n; ++t)
+  {
+    const std::vector<std::uint64_t>& part = buf.parts[t].list;
+    buf.merged.resize(buf.codes.size() + part.size());
+    std::merge(buf.codes.begin(), buf.codes.end(), part.begin(), part.end(), buf.merged.begin());
+    buf.codes.swap(buf.merged);
+  }
+  if (n > 1)  // two threads may have marked the same voxel free at the same moment (markFree)
+    buf.codes.erase(std::unique(buf.codes.begin(), buf.codes.end()), buf.codes.end());
+  stats->occupied_updates = buf.occupied.size();
+  stats->free_updates = buf.codes.size() - buf.occupied.size();
+}
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point* t)
+{
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
+  *t = now;
+  return ms;
+}
+
+template <class Marks>
+void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Clock::time_point* t)
+{
+  scan.dedupe(marks);
+  stats->unique_endpoints = scan.endpoint_voxels;
+  stats->prepare_ms += msSince(t);
+  castAll(scan, marks, threads);
+  stats->cast_ms = msSince(t);
+  // Clearing marks from several threads is safe: every thread only writes zeros (relaxed stores).
+  collectCodes(scan, marks, threads > 1, stats);
+  stats->sort_ms = msSince(t);
+}
+}  // namespace
+
+FastIntegrator::FastIntegrator(const IntegratorConfig& config)
+  : config_(config), grid_(new VoxelMarkGrid), buffers_(new ScanBuffers)
+{
+  config_.validate();
+}
+
+FastIntegrator::~FastIntegrator() = default;
+
+std::unique_ptr<octomap::OcTree> FastIntegrator::makeTree() const
+{
+  auto tree = std::make_unique<octomap::OcTree>(config_.resolution_m);
+  applySensorModel(*tree);
+  return tree;
+}
+
+void FastIntegrator::applySensorModel(octomap::OcTree& tree) const
+{
+  tree.setProbHit(config_.sensor_model.prob_hit);
+  tree.setProbMiss(config_.sensor_model.prob_miss);
+  tree.setClampingThresMin(config_.sensor_model.clamp_min);
+  tree.setClampingThresMax(config_.sensor_model.clamp_max);
+}
+
+void FastIntegrator::setSensorModel(const SensorModelConfig& model)
+{
+  IntegratorConfig next = config_;
+  next.sensor_model = model;
+  next.validate();
+  config_ = next;
+}
+
+IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
+                                           octomap::OcTree& tree, std::vector<CellChange>* changes)
+{
+  if (changes)
+    changes->clear();
+  if (std::fabs(tree.getResolution() - config_.resolution_m) > 1e-9)
+    throw std::invalid_argument("FastIntegrator: tree resolution " + std::to_string(tree.getResolution()) +
+                                " m differs from the configured " + std::to_string(config_.resolution_m) + " m");
+  buffers_->clear();
+  Scan scan{ tree,  origin, {}, config_.sensor_model.max_range_m, config_.carve_stop_before_endpoint_m, {},
+             bool(config_.crop), *buffers_ };
+  if (!finite(origin) || !tree.coordToKeyChecked(origin, scan.key_origin))
+    throw std::invalid_argument("FastIntegrator: sensor origin is not finite or outside the tree's range");
+
+  octomap::OcTreeKey crop_lo(0, 0, 0), crop_hi(0xffff, 0xffff, 0xffff);
+  if (config_.crop && !(tree.coordToKeyChecked(config_.crop->min, crop_lo) &&
+                        tree.coordToKeyChecked(config_.crop->max, crop_hi)))
+    throw std::invalid_argument("FastIntegrator: crop box is outside the tree's coordinate range");
+  scan.crop = KeyBox::fromKeys(tree, crop_lo, crop_hi);
+
+  IntegrationStats stats;
+  Clock::time_point t = Clock::now();
+  stats.input_points = points_world.size();
+  // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
+  const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
+  octomap::OcTreeKey lo = scan.key_origin, hi = scan.key_origin;
+  scan.buf.near_keys.reserve(points_world.size());
+  for (const octomap::point3d& p : points_world)
+  {
+    octomap::OcTreeKey k;
+    if (!finite(p) || !tree.coordToKeyChecked(p, k))
+    {
+      ++stats.skipped_points;
+      continue;
+    }
+    bool near = true;
+    for (unsigned i = 0; i < 3; ++i)
+      near = near && std::labs(long(k[i]) - long(scan.key_origin[i])) <= reach;
+    if (near)
+    {
+      scan.buf.near_keys.push_back(k);
+      grow(&lo, &hi, k);
+    }
+    else
+    {
+      // Only the cut end (within max_range) needs to be inside the grid.
+      scan.buf.far_keys.push_back(k);
+      grow(&lo, &hi, scan.cutRay(tree.keyToCoord(k)).key_end);
+    }
+  }
+
+  stats.prepare_ms = msSince(&t);
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    // One voxel of margin: traversals may overshoot their end voxel by one at floating-point ties.
+    lo[i] = lo[i] > 0 ? lo[i] - 1 : 0;
+    hi[i] = hi[i] < 0xffff ? hi[i] + 1 : 0xffff;
+  }
+  if (grid_->reset(lo, hi, kMaxGridCells))
+    runScan(scan, *grid_, config_.num_threads, &stats, &t);
+  else
+  {
+    VoxelMarkMap map;  // not thread-safe: one thread
+    runScan(scan, map, 1, &stats, &t);
+  }
+  applySortedUpdates(tree, buffers_->codes, changes);
+  stats.update_ms = msSince(&t);
+  return stats;
+}
+
+}  // namespace builder
+}  // namespace spatial_change_detection

@@ -1,0 +1,49 @@
+/**
+ * @file morton_update.h
+ * @brief Applies many single-voxel log-odds updates to an OcTree in one Morton-ordered descent
+ *        (private to scd_builder).
+ */
+#ifndef SCD_CORE_BUILDER_MORTON_UPDATE_H
+#define SCD_CORE_BUILDER_MORTON_UPDATE_H
+
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "scd_core/builder/fast_integrator.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+/**
+ * An update code: the key's Morton code (bit 3*l + a = bit l of key axis a, a = x,y,z, the order of
+ * OctoMap's child index) shifted left by one, plus 1 for a hit, 0 for a miss.
+ */
+std::uint64_t updateCode(const octomap::OcTreeKey& key, bool occupied);
+
+/** Inverse of updateCode's key part. */
+octomap::OcTreeKey keyOfCode(std::uint64_t code);
+
+/** Sorts codes ascending (splits on high differing bits, then LSD radix sort on the rest). */
+void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch);
+
+/**
+ * Applies each update (at most one per key) as OcTree::updateNode(key, hit/miss, lazy_eval=false)
+ * would, in one descent: each inner node is visited, expanded, pruned and re-evaluated once per
+ * batch instead of once per key. Leaves (and pruned inner nodes) already clamped in the update's
+ * direction are skipped, as in updateNode's early abort, and a subtree in which every update was
+ * skipped is not re-evaluated or pruned either (the sequential calls would not touch it). The
+ * resulting tree equals the sequential one.
+ * @param codes    sorted ascending, unique keys
+ * @param changes  if not null, receives every voxel that was unknown before or whose
+ *                 occupied/free classification flipped (appended, in code order)
+ */
+void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,
+                        std::vector<CellChange>* changes = nullptr);
+
+}  // namespace builder
+}  // namespace spatial_change_detection
+
+#endif  // SCD_CORE_BUILDER_MORTON_UPDATE_H

@@ -1,0 +1,299 @@
+#include "scd_core/octree_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <octomap/AbstractOccupancyOcTree.h>
+#include <octomap/ColorOcTree.h>
+#include <octomap/OcTreeStamped.h>
+
+namespace spatial_change_detection
+{
+namespace
+{
+// Leaves live at depth 16 in every liboctomap tree; a node there cannot have children.
+constexpr int kTreeDepth = 16;
+
+void setError(std::string* error, const std::string& text)
+{
+  if (error)
+    *error = text;
+}
+
+/// Walks a byte buffer without copying; every take() is bounds-checked.
+class ByteReader
+{
+public:
+  ByteReader(const char* data, std::size_t size) : data_(data), size_(size) {}
+  const unsigned char* take(std::size_t n)
+  {
+    if (size_ - pos_ < n)
+      return nullptr;
+    const auto* out = reinterpret_cast<const unsigned char*>(data_ + pos_);
+    pos_ += n;
+    return out;
+  }
+  bool atEnd() const { return pos_ == size_; }
+
+private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+/// Binary format: 2 bytes per inner node, 2 bits per child (11 = has children), children in order.
+bool walkBinaryNode(ByteReader& reader, int depth)
+{
+  const unsigned char* codes = reader.take(2);
+  if (!codes)
+    return false;
+  for (int i = 0; i < 8; ++i)
+  {
+    const unsigned byte = codes[i / 4];
+    const int bit = (i % 4) * 2;
+    const bool inner = ((byte >> bit) & 1u) && ((byte >> (bit + 1)) & 1u);
+    if (inner && (depth + 1 >= kTreeDepth || !walkBinaryNode(reader, depth + 1)))
+      return false;
+  }
+  return true;
+}
+
+/// Full format: node payload, then one byte with a bit per existing child, children in order.
+bool walkFullNode(ByteReader& reader, std::size_t node_bytes, int depth)
+{
+  if (!reader.take(node_bytes))
+    return false;
+  const unsigned char* children = reader.take(1);
+  if (!children)
+    return false;
+  if (*children != 0 && depth >= kTreeDepth)
+    return false;
+  for (int i = 0; i < 8; ++i)
+  {
+    if (((*children >> i) & 1u) && !walkFullNode(reader, node_bytes, depth + 1))
+      return false;
+  }
+  return true;
+}
+
+/// Bytes one node writes in the full format, per tree class (value + extra payload).
+std::size_t fullNodeBytes(const std::string& id)
+{
+  static const std::map<std::string, std::size_t> sizes = {
+    { "OcTree", sizeof(float) },
+    { "OcTreeStamped", sizeof(float) },  // the timestamp is not serialised by liboctomap
+    { "ColorOcTree", sizeof(float) + 3 },
+  };
+  const auto it = sizes.find(id);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+bool validateBody(const std::string& id, bool binary, const char* data, std::size_t size, std::string* error)
+{
+  if (size == 0)
+  {
+    setError(error, "empty tree data");
+    return false;
+  }
+  ByteReader reader(data, size);
+  const std::size_t node_bytes = fullNodeBytes(id);
+  if (!binary && node_bytes == 0)
+  {
+    setError(error, "unsupported tree id '" + id + "' (known: OcTree, ColorOcTree, OcTreeStamped)");
+    return false;
+  }
+  const bool ok = binary ? walkBinaryNode(reader, 0) : walkFullNode(reader, node_bytes, 0);
+  if (!ok || !reader.atEnd())
+  {
+    setError(error, std::string("malformed ") + (binary ? "binary" : "full") + " data for '" + id + "' (" +
+                        std::to_string(size) + " bytes: " + (ok ? "trailing bytes" : "truncated or too deep") + ")");
+    return false;
+  }
+  return true;
+}
+
+/// Creates an empty tree of a registered class without liboctomap printing to stderr.
+std::unique_ptr<octomap::AbstractOcTree> createEmptyTree(const std::string& id, double resolution, std::string* error)
+{
+  if (!(std::isfinite(resolution) && resolution > 0.0))
+  {
+    setError(error, "resolution must be finite and > 0, got " + std::to_string(resolution));
+    return nullptr;
+  }
+  if (id != "OcTree" && fullNodeBytes(id) == 0)
+  {
+    setError(error, "unsupported tree id '" + id + "' (known: OcTree, ColorOcTree, OcTreeStamped)");
+    return nullptr;
+  }
+  std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::createTree(id, resolution));
+  if (!tree)
+    setError(error, "liboctomap cannot create a tree of id '" + id + "'");
+  return tree;
+}
+
+struct FileHeader
+{
+  bool binary = false;
+  std::string id;
+  double resolution = 0.0;
+};
+
+bool readHeader(std::istream& in, FileHeader* header, std::string* error)
+{
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("# Octomap OcTree binary file", 0) == 0)
+    header->binary = true;
+  else if (line.rfind("# Octomap OcTree file", 0) != 0)
+  {
+    setError(error, "not an OctoMap file (first line: '" + line.substr(0, 60) + "')");
+    return false;
+  }
+  std::string token;
+  while (in >> token)
+  {
+    if (token == "data")
+    {
+      std::getline(in, line);  // the rest of the "data" line; the body starts after it
+      if (header->binary && header->id.empty())
+        header->id = "OcTree";  // old .bt files have no id line
+      return true;
+    }
+    if (token == "id")
+      in >> header->id;
+    else if (token == "res")
+      in >> header->resolution;
+    else
+      std::getline(in, line);  // comments, "size N", unknown keys
+  }
+  setError(error, "OctoMap file header has no 'data' line");
+  return false;
+}
+}  // namespace
+
+std::unique_ptr<octomap::AbstractOcTree> decodeTree(const std::string& id, double resolution, bool binary,
+                                                    const char* data, std::size_t size, std::string* error)
+{
+  std::unique_ptr<octomap::AbstractOcTree> tree = createEmptyTree(id, resolution, error);
+  if (!tree || !validateBody(id, binary, data, size, error))
+    return nullptr;
+  std::istringstream stream(std::string(data, size));
+  if (binary)
+  {
+    auto* occupancy = dynamic_cast<octomap::AbstractOccupancyOcTree*>(tree.get());
+    if (!occupancy)
+    {
+      setError(error, "tree id '" + id + "' has no occupancy; cannot read binary data");
+      return nullptr;
+    }
+    occupancy->readBinaryData(stream);
+  }
+  else
+  {
+    tree->readData(stream);
+  }
+  return tree;
+}
+
+bool encodeTree(const octomap::AbstractOcTree& tree, bool binary, std::string* bytes, std::string* error)
+{
+  std::ostringstream stream;
+  if (binary)
+  {
+    const auto* occupancy = dynamic_cast<const octomap::AbstractOccupancyOcTree*>(&tree);
+    if (!occupancy)
+    {
+      setError(error, "tree id '" + tree.getTreeType() + "' has no occupancy; cannot write binary data");
+      return false;
+    }
+    occupancy->writeBinaryData(stream);
+  }
+  else
+  {
+    tree.writeData(stream);
+  }
+  *bytes = stream.str();
+  return true;
+}
+
+std::unique_ptr<octomap::OcTree> toOcTree(std::unique_ptr<octomap::AbstractOcTree> tree, std::string* error)
+{
+  if (!tree)
+  {
+    setError(error, "no tree");
+    return nullptr;
+  }
+  if (auto* octree = dynamic_cast<octomap::OcTree*>(tree.get()))
+  {
+    tree.release();
+    return std::unique_ptr<octomap::OcTree>(octree);
+  }
+  std::string bytes;
+  if (!encodeTree(*tree, true, &bytes, error))
+    return nullptr;
+  auto octree = std::make_unique<octomap::OcTree>(tree->getResolution());
+  if (!bytes.empty())
+  {
+    std::istringstream stream(bytes);
+    octree->readBinaryData(stream);
+  }
+  return octree;
+}
+
+std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::string* error)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    setError(error, "cannot open '" + path + "'");
+    return nullptr;
+  }
+  FileHeader header;
+  std::string reason;
+  if (!readHeader(in, &header, &reason))
+  {
+    setError(error, path + ": " + reason);
+    return nullptr;
+  }
+  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto tree = decodeTree(header.id, header.resolution, header.binary, body.data(), body.size(), &reason);
+  auto octree = toOcTree(std::move(tree), nullptr);
+  if (!octree)
+    setError(error, path + ": " + reason);
+  return octree;
+}
+
+bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error)
+{
+  auto endsWith = [&path](const char* suffix) {
+    const std::string s(suffix);
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  const bool binary = endsWith(".bt");
+  if (!binary && !endsWith(".ot"))
+  {
+    setError(error, "octree file '" + path + "' must end in .bt (binary) or .ot (full)");
+    return false;
+  }
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  bool ok = false;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    ok = out && (binary ? tree.writeBinaryConst(out) : tree.write(out));
+    out.close();
+    ok = ok && !out.fail();
+  }
+  if (ok && std::rename(tmp.c_str(), path.c_str()) == 0)
+    return true;
+  std::remove(tmp.c_str());
+  setError(error, "cannot write octree file '" + path + "'");
+  return false;
+}
+
+}  // namespace spatial_change_detection
