@@ -15,6 +15,7 @@ if(CATKIN_ENABLE_TESTING)
   # pytest files (test/test_*.py) run through the workspace runner; rostests need a master.
   add_rostest(test/searchable_space_tool.test)
   add_rostest(test/region_tool.test)
+  add_rostest(test/file_services_confined.test)
   add_rostest(test/merge_clouds.test)
   add_rostest(test/rviz_screenshot.test)
 endif()

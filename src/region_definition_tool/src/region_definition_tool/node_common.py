@@ -1,9 +1,9 @@
 """rospy glue shared by the tool nodes: params, file services, locking."""
 import functools
-import os
 import threading
 
 import rospy
+from scd_common.paths import confine_path
 from scd_msgs.srv import FilePathResponse
 
 
@@ -15,23 +15,29 @@ def param_vec3(name, default):
     return [float(v) for v in value]
 
 
-def resolve_path(requested: str, default: str) -> str:
-    """The file a save/load request means: the given path, else the ``~file`` default."""
+def resolve_path(requested: str, default: str, file_dir: str) -> str:
+    """The file a save/load request means: the given path, else the ``~file`` default, confined
+    to ``file_dir`` (a caller must not read or overwrite files elsewhere).
+
+    Raises:
+        PathError (a ValueError): the path is empty, has '..', or leads out of ``file_dir``.
+    """
     path = requested or default
     if not path:
         raise ValueError("no path given and the ~file param is empty")
-    return os.path.expanduser(path)
+    return confine_path(path, file_dir)
 
 
-def file_service(action, default_path_getter, what):
-    """Wrap ``action(path) -> message`` as a FilePath service handler that never raises."""
+def file_service(action, default_path_getter, file_dir, what):
+    """Wrap ``action(path) -> message`` as a FilePath service handler that never raises; paths
+    are confined to ``file_dir``."""
     def handler(request):
         try:
-            path = resolve_path(request.path, default_path_getter())
+            path = resolve_path(request.path, default_path_getter(), file_dir)
             message = action(path)
             rospy.loginfo("%s: %s", what, message)
             return FilePathResponse(success=True, message=message)
-        except ValueError as err:  # FormatError is a ValueError
+        except ValueError as err:  # FormatError and PathError are ValueErrors
             rospy.logerr("%s failed: %s", what, err)
             return FilePathResponse(success=False, message=str(err))
     return handler

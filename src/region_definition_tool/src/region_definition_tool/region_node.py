@@ -11,6 +11,7 @@ from interactive_markers.interactive_marker_server import InteractiveMarkerServe
 from interactive_markers.menu_handler import MenuHandler
 import rospy
 from scd_common.boxes import Box
+from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback
 
@@ -32,6 +33,7 @@ class RegionToolConfig:
     frame_id: str = "world"
     regions_namespace: str = "/regions"   # where the detector reads the regions
     file: str = "regions.yaml"            # default save/load path
+    file_dir: str = ""                    # ~save/~load only reach files here; "" = the directory of file
     default_size_m: List[float] = field(default_factory=lambda: [0.6, 0.4, 0.3])
     tool_position_m: List[float] = field(default_factory=lambda: [0.0, 0.0, 1.0])
     min_size_m: float = 0.01              # the corner handle cannot shrink an edge below this
@@ -50,6 +52,7 @@ class RegionToolConfig:
         config = cls(frame_id=rospy.get_param("~frame_id", d.frame_id),
                      regions_namespace=rospy.resolve_name(rospy.get_param("~regions_namespace", d.regions_namespace)),
                      file=rospy.get_param("~file", d.file),
+                     file_dir=rospy.get_param("~file_dir", d.file_dir),
                      default_size_m=param_vec3("~default_size_m", d.default_size_m),
                      tool_position_m=param_vec3("~tool_position_m", d.tool_position_m),
                      min_size_m=float(rospy.get_param("~min_size_m", d.min_size_m)),
@@ -68,8 +71,10 @@ class RegionTool:
         self.server = InteractiveMarkerServer(rospy.get_name())
         self.region_menu = self._make_menu(per_region=True)
         self.tool_menu = self._make_menu(per_region=False)
-        rospy.Service("~save", FilePath, file_service(self.save, lambda: self.config.file, "save regions"))
-        rospy.Service("~load", FilePath, file_service(self.load, lambda: self.config.file, "load regions"))
+        file_dir = default_file_dir(config.file_dir, config.file)
+        rospy.loginfo("region_tool: ~save/~load confined to %s", file_dir)
+        rospy.Service("~save", FilePath, file_service(self.save, lambda: self.config.file, file_dir, "save regions"))
+        rospy.Service("~load", FilePath, file_service(self.load, lambda: self.config.file, file_dir, "load regions"))
         self._initial_load()
         self._insert_tool_marker()
         self._commit()

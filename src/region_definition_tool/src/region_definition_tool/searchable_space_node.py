@@ -7,6 +7,7 @@ from interactive_markers.interactive_marker_server import InteractiveMarkerServe
 from interactive_markers.menu_handler import MenuHandler
 import rospy
 from scd_common.boxes import Box, BoxError
+from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback, MarkerArray
 
@@ -25,6 +26,7 @@ class SearchableToolConfig:
 
     frame_id: str = "world"
     file: str = "searchable_space.yaml"     # default save/load path
+    file_dir: str = ""                      # ~save/~load only reach files here; "" = the directory of file
     initial_min_m: List[float] = field(default_factory=lambda: [-1.0, -1.0, 0.0])
     initial_max_m: List[float] = field(default_factory=lambda: [1.0, 1.0, 2.0])
     handle_diameter_m: float = 0.08
@@ -38,6 +40,7 @@ class SearchableToolConfig:
     def from_params(cls) -> "SearchableToolConfig":
         d = cls()
         config = cls(frame_id=rospy.get_param("~frame_id", d.frame_id), file=rospy.get_param("~file", d.file),
+                     file_dir=rospy.get_param("~file_dir", d.file_dir),
                      initial_min_m=param_vec3("~initial_min_m", d.initial_min_m),
                      initial_max_m=param_vec3("~initial_max_m", d.initial_max_m),
                      handle_diameter_m=float(rospy.get_param("~handle_diameter_m", d.handle_diameter_m)))
@@ -58,8 +61,12 @@ class SearchableSpaceTool:
         self.menu.insert("Save to file", callback=self._on_save_menu)
         self.menu.insert("Load from file", callback=self._on_load_menu)
         self.box_pub = rospy.Publisher("~box", MarkerArray, queue_size=1, latch=True)
-        rospy.Service("~save", FilePath, file_service(self.save, lambda: self.config.file, "save searchable space"))
-        rospy.Service("~load", FilePath, file_service(self.load, lambda: self.config.file, "load searchable space"))
+        file_dir = default_file_dir(config.file_dir, config.file)
+        rospy.loginfo("searchable_space_tool: ~save/~load confined to %s", file_dir)
+        rospy.Service("~save", FilePath,
+                      file_service(self.save, lambda: self.config.file, file_dir, "save searchable space"))
+        rospy.Service("~load", FilePath,
+                      file_service(self.load, lambda: self.config.file, file_dir, "load searchable space"))
         if config.file and os.path.exists(os.path.expanduser(config.file)):
             try:
                 rospy.loginfo("searchable_space_tool: %s", self.load(os.path.expanduser(config.file)))
