@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 export PATH := /usr/bin:$(PATH)
 
-.PHONY: deps build test demo bench eval lint clean
+.PHONY: deps build test demo bench eval fuzz lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -21,6 +21,10 @@ bench: build
 
 eval: build
 	eval/run_eval.sh
+
+# The loaders fuzzed (1 M runs per C++ target, 100 k per Python one); figures in fuzz/results.md.
+fuzz: build
+	scripts/fuzz.sh
 
 lint: build
 	catkin_lint -W2 --strict src

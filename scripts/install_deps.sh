@@ -26,8 +26,9 @@ PACKAGES=(
   # python side
   python3-numpy python3-yaml python3-scipy python3-matplotlib python3-tqdm python3-pytest
   python3-jsonschema
-  # tests
-  googletest libgtest-dev
+  # tests; fuzzing (scripts/fuzz.sh): clang, plus libFuzzer and the sanitizer runtimes of its
+  # version (added in main: the version differs between Debian 12 and 13)
+  googletest libgtest-dev python3-hypothesis clang
   # RViz under a virtual screen, and screenshots of it: Mesa's software GL driver and a font
   # are recommends of rviz, so they are named here
   rviz xvfb imagemagick x11-utils libgl1-mesa-dri libglx-mesa0 fonts-dejavu-core
@@ -85,8 +86,23 @@ verify() {
   echo "install_deps.sh: all dependencies present and verified."
 }
 
+# clang's major version in this release, whose libFuzzer and sanitizer runtime packages match it.
+# The runtimes (libclang-rt-N-dev) are only a recommend of clang, so they are named.
+fuzzer_packages() {
+  # shellcheck disable=SC1091
+  local codename
+  codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
+  case "$codename" in
+    bookworm) echo "libfuzzer-14-dev libclang-rt-14-dev" ;;
+    trixie) echo "libfuzzer-19-dev libclang-rt-19-dev" ;;
+    *) echo "install_deps.sh: WARNING: no libFuzzer package known for '$codename'; make fuzz will not build" >&2 ;;
+  esac
+}
+
 main() {
   check_distribution
+  # shellcheck disable=SC2207
+  PACKAGES+=($(fuzzer_packages))
   mapfile -t missing < <(missing_packages)
   if [ "${#missing[@]}" -gt 0 ] || [ "${FORCE:-0}" = "1" ]; then
     echo "install_deps.sh: installing ${#missing[@]} missing package(s): ${missing[*]:-}"

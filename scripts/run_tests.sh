@@ -37,11 +37,16 @@ for dir in src/*/test tests eval/tests; do
   [ "$rc" -eq 0 ] || pytest_rc=1
 done
 
+echo "== fuzz smoke (scripts/fuzz.sh --smoke: each libFuzzer target a few seconds, ASan + UBSan) =="
+# One JUnit testcase per target, counted in the totals; a crash fails the run.
+scripts/fuzz.sh --smoke "$results/fuzz/fuzz_smoke.xml"
+fuzz_rc=$?
+
 echo "== totals =="
 /usr/bin/python3 scripts/test_totals.py "$results"
 totals_rc=$?
 [ "$totals_rc" -eq 2 ] && echo "run_tests.sh: no test ran" >&2
-if [ "$totals_rc" -ne 0 ] || [ "$run_tests_rc" -ne 0 ] || [ "$pytest_rc" -ne 0 ]; then
+if [ "$totals_rc" -ne 0 ] || [ "$run_tests_rc" -ne 0 ] || [ "$pytest_rc" -ne 0 ] || [ "$fuzz_rc" -ne 0 ]; then
   exit 1
 fi
 exit 0

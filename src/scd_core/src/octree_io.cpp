@@ -137,6 +137,14 @@ std::unique_ptr<octomap::AbstractOcTree> createEmptyTree(const std::string& id, 
   return tree;
 }
 
+/// A binary body of one record with every child unknown: the root alone. The binary format keeps
+/// no state for the root itself (liboctomap reads it back as log-odds 0, "occupied", one leaf
+/// 2^16 voxels wide), so such a body means that nothing is known.
+bool isBareRootBinary(const char* data, std::size_t size)
+{
+  return size == 2 && data[0] == 0 && data[1] == 0;
+}
+
 struct FileHeader
 {
   bool binary = false;
@@ -192,7 +200,8 @@ std::unique_ptr<octomap::AbstractOcTree> decodeTree(const std::string& id, doubl
       setError(error, "tree id '" + id + "' has no occupancy; cannot read binary data");
       return nullptr;
     }
-    occupancy->readBinaryData(stream);
+    if (!isBareRootBinary(data, size))
+      occupancy->readBinaryData(stream);
   }
   else
   {
@@ -238,7 +247,7 @@ std::unique_ptr<octomap::OcTree> toOcTree(std::unique_ptr<octomap::AbstractOcTre
   if (!encodeTree(*tree, true, &bytes, error))
     return nullptr;
   auto octree = std::make_unique<octomap::OcTree>(tree->getResolution());
-  if (!bytes.empty())
+  if (!bytes.empty() && !isBareRootBinary(bytes.data(), bytes.size()))
   {
     std::istringstream stream(bytes);
     octree->readBinaryData(stream);

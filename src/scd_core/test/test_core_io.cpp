@@ -60,6 +60,24 @@ TEST(OctreeFiles, MissingGarbageAndTruncatedFilesAreErrors)
   EXPECT_NE(error.find("FancyOcTree"), std::string::npos) << error;
 }
 
+// Found by fuzz_octree_ot (fuzz/corpus/octree_ot/crash-bare-root-roundtrip.ot): liboctomap reads
+// a binary body with the root alone as one occupied leaf 2^16 voxels wide; nothing is known there.
+TEST(OctreeFiles, BinaryBodyOfABareRootIsAnEmptyTree)
+{
+  std::string error;
+  const std::string bare_root(2, '\0');
+  auto tree = scd::decodeTree("OcTree", 0.1, true, bare_root.data(), bare_root.size(), &error);
+  ASSERT_TRUE(tree) << error;
+  EXPECT_EQ(tree->size(), 0u);
+
+  // A full ColorOcTree of a bare free root is converted through that binary body: unknown, not occupied.
+  writeText(tempPath("bare_root.ot"), "# Octomap OcTree file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n" +
+                                          std::string("\x83\x99\xcf\xbe\x01\x02\x03\x00", 8));
+  auto octree = scd::readOcTreeFile(tempPath("bare_root.ot"), &error);
+  ASSERT_TRUE(octree) << error;
+  EXPECT_EQ(octree->getNumLeafNodes(), 0u);
+}
+
 TEST(RegionsYaml, ParsesValidRegionsSortedByIdAndSkipsInvalidOnesWithReasons)
 {
   const std::string text = R"(

@@ -5,8 +5,9 @@ to read replaces recursion: that keeps multi-million-node maps fast and the stac
 """
 
 #: Bytes of payload before the child bitset in a full (.ot) record, by tree class. The payload is
-#: what each node class's writeData() emits: float log-odds, plus RGB or a uint32 time stamp.
-FULL_PAYLOAD_BYTES = {"OcTree": 4, "ColorOcTree": 7, "OcTreeStamped": 8}
+#: what each node class's writeData() emits: float log-odds, plus RGB for ColorOcTree. OcTreeStamped
+#: keeps its time stamp out of the file (its node class does not override writeData).
+FULL_PAYLOAD_BYTES = {"OcTree": 4, "ColorOcTree": 7, "OcTreeStamped": 4}
 
 
 class OctreeFormatError(ValueError):

@@ -22,6 +22,8 @@ def read_yaml(path: str):
         raise FormatError(f"{path}: cannot read: {err.strerror}") from None
     except yaml.YAMLError as err:
         raise FormatError(f"{path}: not valid YAML: {err}") from None
+    except UnicodeDecodeError as err:  # the stream decodes before PyYAML sees it
+        raise FormatError(f"{path}: not UTF-8 text: {err}") from None
 
 
 def write_yaml(path: str, data, header: str = "") -> None:
