@@ -7,6 +7,7 @@ byte by byte. FUZZ_EXAMPLES sets the number of examples (CI: a few hundred, fixe
 import glob
 import os
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -78,3 +79,11 @@ def test_regression_stamped_full_file_from_liboctomap_is_read():
         tree = parse_octree_bytes(FULL_HEADER.encode() + b"\n" + f.read())
     assert tree.tree_id == "OcTreeStamped"
     assert tree.size == 33
+
+
+def test_regression_non_ascii_id_is_refused():
+    """Found by the fuzz test: an id like '\\x80cTree' was accepted, and writing the tree back then
+    raised UnicodeEncodeError (the header is ASCII); liboctomap has no such class either."""
+    content = (BINARY_HEADER + "\nid \x80cTree\nsize 0\nres 0.1\ndata\n").encode("latin-1")
+    with pytest.raises(OctreeFileError, match="invalid octree id"):
+        parse_octree_bytes(content)

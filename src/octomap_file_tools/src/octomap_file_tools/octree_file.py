@@ -7,6 +7,7 @@ byte for byte; it is only walked to check that it is complete and matches the he
 import errno
 import math
 import os
+import re
 from dataclasses import dataclass
 
 from octomap_file_tools.octree_format import OctreeFormatError, count_nodes
@@ -14,6 +15,7 @@ from scd_common.atomic_io import write_atomic
 
 FULL_HEADER = "# Octomap OcTree file"
 BINARY_HEADER = "# Octomap OcTree binary file"
+_CLASS_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 
 
 class OctreeFileError(ValueError):
@@ -41,11 +43,12 @@ class Octree:
 def make_octree(tree_id: str, resolution: float, binary: bool, body: bytes) -> Octree:
     """Validate a body and wrap it; used for message data.
 
-    :raises OctreeFileError: on an empty id, a resolution that is not a positive finite number,
-        or a body that does not parse.
+    :raises OctreeFileError: on an id that is not a C++ class name (liboctomap's ids are; the file
+        header is ASCII), a resolution that is not a positive finite number, or a body that does
+        not parse.
     """
-    if not tree_id or any(c.isspace() for c in tree_id):
-        raise OctreeFileError(f"invalid octree id {tree_id!r}")
+    if not _CLASS_NAME.fullmatch(tree_id or ""):
+        raise OctreeFileError(f"invalid octree id {tree_id!r}: must be a class name such as 'OcTree'")
     if not (math.isfinite(resolution) and resolution > 0):
         raise OctreeFileError(f"invalid resolution {resolution!r}: must be a positive number of metres")
     try:
