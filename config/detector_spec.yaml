@@ -7,6 +7,7 @@ free_max_probability: 1.0
 occupied_min_probability: 0.0
 volume_threshold_m3: 0.001
 min_extent_m: 0.0           # SPEC filters by summed cell volume only
+min_width_m: 0.0
 min_cells: 0
 extent_center: false         # the volume-weighted mean of the cells
 registration_max_shift_m: 0.0

@@ -81,8 +81,9 @@ def write_set_report(out, ds, results, by_rule, margin, lines):
             lines += [f"### Grid (Table 9), {kind}", "", report.grid_table(scores, kind), "",
                       f"![ROC {kind}]({png})", ""]
     t7 = table7.TABLE_7 if tag == "reproduction" else None
-    lines += ["### Per pair (default parameters)", "",
-              report.pair_table(bench.per_pair_scores(results, margin), t7), ""]
+    if ds.per_pair_table:
+        lines += ["### Per pair (default parameters)", "",
+                  report.pair_table(bench.per_pair_scores(results, margin), t7), ""]
     if results:
         pick = results[0]   # the first pair (reproduction: 1 -> 2, the CI miniature's pair)
         png = f"pair_{stem}.png"

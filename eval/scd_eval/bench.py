@@ -51,6 +51,7 @@ class DataSet:
     profile: str = ""           # detect --profile for every run ("" = the detector's defaults)
     grid_kind: str = "table9"   # "table9" (the dissertation's grid) or "real" (grid.real_grid)
     viewpoints: tuple = ()      # detect --viewpoint: the one static sensor position [m] if known
+    per_pair_table: bool = True  # eval.md lists every pair (off for sets of hundreds of pairs)
 
     def parameter_sets(self):
         """[(label, params)] this set runs detect with: its default first."""

@@ -7,6 +7,7 @@ on the raw PCD pairs.
 A set added later is found the same way: nothing here names the folders.
 """
 import glob
+import itertools
 import os
 import re
 
@@ -41,6 +42,11 @@ def consecutive_pairs(names):
     return forward + [(b, a) for a, b in forward]
 
 
+def all_ordered_pairs(names):
+    """Every ordered pair of distinct captures: a stand-in for unseen pairs of the same rig."""
+    return list(itertools.permutations(names, 2))
+
+
 def is_real_set(folder):
     """A folder with a README or MANIFEST and PCD captures."""
     described = any(glob.glob(os.path.join(folder, pat)) for pat in ("README*", "MANIFEST*", "manifest*"))
@@ -48,11 +54,13 @@ def is_real_set(folder):
 
 
 def discover(root=REAL_DATA_DIR):
-    """[DataSet] of every real set under root, by folder name."""
+    """[DataSet] of every real set under root, by folder name: its consecutive pairs (with the
+    grid and the prototype), then all its ordered pairs (defaults only)."""
     if not os.path.isdir(root):
         return []
-    return [dataset(os.path.join(root, d)) for d in sorted(os.listdir(root))
-            if is_real_set(os.path.join(root, d))]
+    folders = [os.path.join(root, d) for d in sorted(os.listdir(root))
+               if is_real_set(os.path.join(root, d))]
+    return [ds for f in folders for ds in (dataset(f), all_pairs_dataset(f))]
 
 
 def dataset(folder):
@@ -64,6 +72,17 @@ def dataset(folder):
                    trajectory="static camera", with_prototype=True,
                    octree_resolution_m=OCTREE_RESOLUTION_M, profile=PROFILE, grid_kind="real",
                    viewpoints=(SENSOR_ORIGIN_M,))
+
+
+def all_pairs_dataset(folder):
+    """DataSet of every ordered pair of a folder's captures, default parameters only: the
+    defaults were chosen on the consecutive pairs, so the other pairs test whether they hold on
+    pairs nobody looked at (the held-out set is captures of the same kind)."""
+    ds = dataset(folder)
+    ds.name += "/all-pairs"
+    ds.pairs = all_ordered_pairs(list(ds.scenes))
+    ds.with_grid = ds.with_prototype = ds.per_pair_table = False
+    return ds
 
 
 def record(pipe, ds, tick):

@@ -63,9 +63,20 @@ def test_every_described_folder_of_captures_is_a_real_set(tmp_path):
         for f in files:
             (tmp_path / folder / f).write_text("")
     sets = real_bench.discover(str(tmp_path))
-    assert [ds.name for ds in sets] == ["real/boxes"]
+    assert [ds.name for ds in sets] == ["real/boxes", "real/boxes/all-pairs"]
     assert sets[0].pairs == [("learn1", "learn2"), ("learn2", "learn1")]
-    assert sets[0].profile == "fixed-camera"
+    assert all(ds.profile == "fixed-camera" for ds in sets)
+
+
+def test_the_all_pairs_set_scores_every_ordered_pair_with_the_defaults_only(tmp_path):
+    (tmp_path / "README.md").write_text("captures")
+    for n in ("learn1", "learn2", "learn3"):
+        (tmp_path / f"{n}.pcd").write_text("")
+    ds = real_bench.all_pairs_dataset(str(tmp_path))
+    assert len(ds.pairs) == 6 and len(set(ds.pairs)) == 6
+    assert all(m != t for m, t in ds.pairs)
+    assert [label for label, _ in ds.parameter_sets()] == [ds.parameter_sets()[0][0]]
+    assert not ds.with_prototype and not ds.per_pair_table
 
 
 def test_pinhole_intrinsics_are_recovered_from_the_points():

@@ -251,11 +251,12 @@ bool bigEnough(const Cluster& cluster, double resolution, const DetectionConfig&
 {
   const Vec3& lo = cluster.min;
   const Vec3& hi = cluster.max;
-  const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  std::array<double, 3> sides = { hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] };
+  std::sort(sides.begin(), sides.end());
   // Cells are whole cubes of leaves, so the summed volume counts the leaves exactly.
   const double leaves = cluster.volume_m3 / (resolution * resolution * resolution);
-  return cluster.volume_m3 >= config.volume_threshold_m3 && extent + 1e-9 >= config.min_extent_m &&
-         leaves + 0.5 >= config.min_cells;
+  return cluster.volume_m3 >= config.volume_threshold_m3 && sides[2] + 1e-9 >= config.min_extent_m &&
+         sides[1] + 1e-9 >= config.min_width_m && leaves + 0.5 >= config.min_cells;
 }
 
 void clusterAndFilter(const DetectionAlgorithm& algorithm, Kind kind, const std::vector<Cell>& cells,

@@ -24,7 +24,8 @@ std::vector<std::vector<std::size_t>> connectedComponents(const std::vector<Cell
 Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution);
 
 /// True if the cluster passes the config's size filters: summed volume >= volume_threshold_m3
-/// (SPEC), largest side of its bounds >= min_extent_m and >= min_cells leaf-size voxels.
+/// (SPEC), largest side of its bounds >= min_extent_m, second-largest >= min_width_m and
+/// >= min_cells leaf-size voxels.
 bool bigEnough(const Cluster& cluster, double resolution, const DetectionConfig& config);
 
 /// Clusters `cells` with `algorithm`, keeps those bigEnough() for the config, appends to out.

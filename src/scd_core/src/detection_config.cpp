@@ -55,6 +55,8 @@ std::string DetectionConfig::validate() const
     return "volume_threshold_m3 must be finite and >= 0, got " + std::to_string(volume_threshold_m3);
   if (!std::isfinite(min_extent_m) || min_extent_m < 0.0)
     return "min_extent_m must be finite and >= 0, got " + std::to_string(min_extent_m);
+  if (!std::isfinite(min_width_m) || min_width_m < 0.0)
+    return "min_width_m must be finite and >= 0, got " + std::to_string(min_width_m);
   if (min_cells < 0)
     return "min_cells must be >= 0, got " + std::to_string(min_cells);
   if (!std::isfinite(tolerance_m) || tolerance_m < 0.0)
@@ -92,6 +94,7 @@ DetectionConfig DetectionConfig::spec()
   config.missing_ratio = 0.0;
   config.volume_threshold_m3 = 0.001;
   config.min_extent_m = 0.0;
+  config.min_width_m = 0.0;
   config.min_cells = 0;
   config.tolerance_m = 0.0;
   config.free_max_probability = 1.0;

@@ -318,6 +318,7 @@ scd::DetectionConfig objectFilterConfig(scd::Algorithm algorithm)
   c.algorithm = algorithm;
   c.volume_threshold_m3 = 0.0;
   c.min_extent_m = 0.05;
+  c.min_width_m = 0.04;
   c.min_cells = 15;
   return c;
 }
@@ -358,6 +359,25 @@ TEST_P(OctreeMode, ObjectSizedFilterDropsNoiseSpecksAndThinStrips)
   EXPECT_NEAR(result.clusters[0].center[2], 0.34, 1e-6);
 }
 
+TEST_P(OctreeMode, ObjectSizedFilterDropsALineOneVoxelThickButKeepsAPatchTwoVoxelsWide)
+{
+  // The far table edge of a real capture came and went between captures as a 22 cm line of
+  // single cells: long and with enough cells, but no object's surface.
+  constexpr double res = 0.02;
+  auto model = freeSpace(res, { 0, 0, 0 }, { 0.6, 0.6, 0.6 });
+  auto target = freeSpace(res, { 0, 0, 0 }, { 0.6, 0.6, 0.6 });
+  fillBox(target.get(), { 0.1, 0.1, 0.1 }, { 0.42, 0.12, 0.12 }, true);  // 16 cells in a row
+  fillBox(target.get(), { 0.1, 0.4, 0.4 }, { 0.26, 0.44, 0.42 }, true);  // 8 x 2 cells
+  finish(model.get());
+  finish(target.get());
+  const auto result = scd::detectOctreeChanges(*model, *target, objectFilterConfig(GetParam()));
+  ASSERT_EQ(result.clusters.size(), 1u);
+  EXPECT_NEAR(result.clusters[0].center[1], 0.42, 1e-6);
+  auto no_width = objectFilterConfig(GetParam());
+  no_width.min_width_m = 0.0;
+  EXPECT_EQ(scd::detectOctreeChanges(*model, *target, no_width).clusters.size(), 2u);
+}
+
 TEST(DetectionConfigProfiles, FixedCameraIsTheDefaultsWithoutTolerance)
 {
   scd::DetectionConfig c;
@@ -379,4 +399,7 @@ TEST(DetectionConfigProfiles, NegativeMinimumsAreRefused)
   c = scd::DetectionConfig();
   c.min_extent_m = -0.01;
   EXPECT_NE(c.validate().find("min_extent_m"), std::string::npos);
+  c = scd::DetectionConfig();
+  c.min_width_m = std::nan("");
+  EXPECT_NE(c.validate().find("min_width_m"), std::string::npos);
 }

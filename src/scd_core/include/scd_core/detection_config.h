@@ -86,10 +86,14 @@ struct DetectionConfig
   /// Object-sized filter: a cluster is kept only if the largest side of its bounds is at least
   /// this [m] (a 6 cm cup at 2 cm leaves spans >= 6 cm) ...
   double min_extent_m = 0.05;
+  /// ... and its second-largest side is at least this [m]: what a depth camera sees of an
+  /// object is a patch, at least 3 cells wide for a 6 cm object at 1 m, while a cluster one
+  /// voxel thick in two directions is a line (a cropped table edge, a grazing ray) ...
+  double min_width_m = 0.04;
   /// ... and holds more leaf-size cells than one face of the smallest object: a 6 cm object at
   /// 2 cm shows a 3x3 face (a removed one may leave only that face: carving stops short of the
   /// surface behind), while sensor specks are a handful. A pruned cell counts as the leaves it
-  /// stands for. Both 0 = off.
+  /// stands for. All three 0 = off.
   int min_cells = 10;
   /// Octree mode: where the sensor stood while the trees were recorded [m, tree frame] (a static
   /// camera: its one position). A cell is inconsistent only if the tree that calls it free had a

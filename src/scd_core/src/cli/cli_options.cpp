@@ -32,6 +32,7 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--occupied-min-probability", &o->config.occupied_min_probability },
     { "--registration-max-shift", &o->config.registration_max_shift_m },
     { "--min-extent", &o->config.min_extent_m },
+    { "--min-width", &o->config.min_width_m },
   };
   if (paths.count(flag))
   {
@@ -165,7 +166,7 @@ std::string cliUsage()
   return "usage: detect --model M.ot|.bt [--target T.ot|.bt] [--regions R.yaml] [--searchable S.yaml]\n"
          "              [--profile robot|fixed-camera] [--semantics robust|spec]\n"
          "              [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
-         "              [--min-extent 0.05] [--min-cells 10] [--volume-threshold 0]\n"
+         "              [--min-extent 0.05] [--min-width 0.04] [--min-cells 10] [--volume-threshold 0]\n"
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
          "              [--viewpoint X,Y,Z ...]\n"
@@ -173,7 +174,8 @@ std::string cliUsage()
          "              [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
-         "volume, off by default); --min-extent in m and --min-cells (the object-sized filter); --tolerance in m.\n"
+         "volume, off by default); --min-extent (largest side), --min-width (second-largest side) in m and\n"
+         "--min-cells (the object-sized filter); --tolerance in m.\n"
          "--profile robot (default: recordings from a moving robot, tolerance 0.04) or fixed-camera (one\n"
          "static camera pose for both recordings: tolerance 0).\n"
          "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins,\n"

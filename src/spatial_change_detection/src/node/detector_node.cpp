@@ -54,13 +54,13 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / node_config_.max_rate_hz), &DetectorNode::tick, this);
   ROS_INFO("detector_node: mode %s, fixed_frame '%s', max_rate_hz %.2f, regions_namespace %s, algorithm %s, "
            "exceeding_ratio %.3f, "
-           "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_cells %d, tolerance_m %.3f, "
+           "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_width_m %.3f, min_cells %d, tolerance_m %.3f, "
            "free_max_probability %.3f, "
            "occupied_min_probability %.3f, searchable %s",
            node_config_.mode.c_str(), node_config_.fixed_frame.c_str(), node_config_.max_rate_hz,
            node_config_.regions_namespace.c_str(),
            toString(config_.algorithm).c_str(), config_.exceeding_ratio, config_.missing_ratio,
-           config_.volume_threshold_m3, config_.min_extent_m, config_.min_cells, config_.tolerance_m,
+           config_.volume_threshold_m3, config_.min_extent_m, config_.min_width_m, config_.min_cells, config_.tolerance_m,
            config_.free_max_probability,
            config_.occupied_min_probability, config_.searchable ? "on" : "off");
 }

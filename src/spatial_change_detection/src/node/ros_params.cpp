@@ -100,6 +100,7 @@ DetectionConfig toDetectionConfig(const DetectorConfig& dynamic)
   config.missing_ratio = dynamic.missing_ratio;
   config.volume_threshold_m3 = dynamic.volume_threshold_m3;
   config.min_extent_m = dynamic.min_extent_m;
+  config.min_width_m = dynamic.min_width_m;
   config.min_cells = dynamic.min_cells;
   config.tolerance_m = dynamic.tolerance_m;
   config.free_max_probability = dynamic.free_max_probability;
