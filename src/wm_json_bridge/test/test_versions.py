@@ -9,11 +9,11 @@ from wm_json_bridge.model import WorldModel
 from wm_json_bridge.versions import apply_update, latest_version, write_version
 
 
-def test_version_file_is_complete_and_readable_by_other_users(tmp_path, tiny):
+def test_version_file_is_complete_and_readable_by_the_group_only(tmp_path, tiny):
     path = write_version(WorldModel.from_dict(tiny), str(tmp_path), "wm")
     assert latest_version(str(tmp_path), "wm") == (WorldModel.from_dict(tiny).version, path)
     assert WorldModel.load(path).nodes.keys() == WorldModel.from_dict(tiny).nodes.keys()
-    assert stat.S_IMODE(os.stat(path).st_mode) == 0o644
+    assert stat.S_IMODE(os.stat(path).st_mode) == 0o640  # issue 12: planners' group reads, others not
     assert os.listdir(tmp_path) == [os.path.basename(path)]
     with pytest.raises(FileExistsError, match="exists already"):
         write_version(WorldModel.from_dict(tiny), str(tmp_path), "wm")

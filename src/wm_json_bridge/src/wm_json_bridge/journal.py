@@ -15,6 +15,9 @@ from dataclasses import dataclass
 
 from scd_common.atomic_io import fsync_directory
 
+#: Mode of a new journal (and of World Model version files): owner writes, group reads.
+JOURNAL_MODE = 0o640
+
 
 class JournalError(ValueError):
     """The journal is corrupt somewhere other than a torn last line (message names the line)."""
@@ -92,7 +95,8 @@ class Journal:
         self.records = result.records
         self.next_seq = result.records[-1]["seq"] + 1 if result.records else 1
         created = not os.path.exists(self.path)
-        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        # 0640: the journal says what the robots saw; the group (planners) reads, others do not.
+        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, JOURNAL_MODE)
         if created:
             fsync_directory(os.path.dirname(self.path))
 
@@ -109,7 +113,8 @@ class Journal:
     def append(self, docs):
         """Assigns consecutive ``seq`` numbers to ``docs`` (dicts, updated in place), writes them
         as lines and fsyncs. Returns the docs. Raises ValueError for NaN/inf values (nothing is
-        written then), OSError on I/O errors."""
+        written then), OSError on I/O errors (a full disk): the lines written in part are cut off
+        again, so the journal stays as it was and the next append continues its sequence."""
         if not docs:
             return docs
         lines = []
@@ -121,13 +126,27 @@ class Journal:
         data = "".join(lines).encode("utf-8")
         # One write per batch: O_APPEND keeps it contiguous; fsync makes it durable before the
         # caller publishes anything.
-        written = 0
-        while written < len(data):
-            written += os.write(self._fd, data[written:])
-        os.fsync(self._fd)
+        good_size = os.fstat(self._fd).st_size
+        try:
+            written = 0
+            while written < len(data):
+                written += os.write(self._fd, data[written:])
+            os.fsync(self._fd)
+        except OSError:
+            # Left in place, a half line would sit *before* the next append's lines: corruption
+            # that makes the journal unreadable at the next start.
+            self._truncate_quietly(good_size)
+            raise
         self.next_seq = seq
         self.records.extend(docs)
         return docs
+
+    def _truncate_quietly(self, size):
+        try:
+            os.ftruncate(self._fd, size)
+            os.fsync(self._fd)
+        except OSError:
+            pass  # the open-time repair cuts a torn last line off at the next start
 
     def close(self):
         if self._fd is not None:

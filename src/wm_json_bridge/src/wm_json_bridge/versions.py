@@ -14,6 +14,7 @@ from scd_common import rotations
 from scd_common.atomic_io import write_atomic
 
 from . import geometry
+from .journal import JOURNAL_MODE
 from .jsonfmt import dumps
 from .model import Node
 
@@ -44,7 +45,7 @@ def write_version(model, directory, stem):
     os.makedirs(directory, exist_ok=True)
     path = version_path(directory, stem, model.version)
     try:
-        write_atomic(path, dumps(model.to_dict()) + "\n", exclusive=True)
+        write_atomic(path, dumps(model.to_dict()) + "\n", exclusive=True, mode=JOURNAL_MODE)
     except FileExistsError:
         raise FileExistsError("World Model version file %s exists already" % path) from None
     return path
