@@ -26,6 +26,8 @@ searchable_space:
 # --- integration ---------------------------------------------------------------------------------
 num_threads: 2                # ray-casting threads, 1..16
 tf_queue_size: 5              # clouds waiting for their transform; older ones are dropped (and counted)
+max_pose_jump_m: 0.5          # [m] a cloud whose sensor moved more than this since the previous cloud is
+                              #     refused and counted (a tf glitch), not integrated; 0 = no check
 # [m] >= 0: free-space carving of each ray ends this far before its endpoint, so rays ending just
 # behind a surface do not carve its noisy neighbourhood. 0 = octomap_server/liboctomap behaviour.
 # Measured on two recordings of one rack (bench/builder/carve_stop.sh, doc/octree_builder.md):
@@ -35,4 +37,5 @@ carve_stop_before_endpoint_m: 0.04
 # --- output ----------------------------------------------------------------------------------------
 publish_rate_hz: 1.0          # [Hz] octomap_binary / octomap_full (latched) rate; <= 0: after every cloud
 save_path: octree.ot          # file for ~save and save_on_shutdown; .ot = full, .bt = binary
+save_dir: ""                  # ~save writes only inside this directory; "" = the directory of save_path at start
 save_on_shutdown: false       # write save_path when the node exits (Ctrl-C / end of launch)

@@ -1,12 +1,16 @@
 #include "scd_core/octree_io.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <octomap/AbstractOccupancyOcTree.h>
@@ -278,6 +282,30 @@ std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::st
   return octree;
 }
 
+namespace
+{
+std::string errnoText(const std::string& what, const std::string& path)
+{
+  return what + " '" + path + "': " + std::strerror(errno);
+}
+
+/** Writes all of data to fd, then fsyncs it; false (errno set) on a short write or failure. */
+bool writeAllAndSync(int fd, const std::string& data)
+{
+  std::size_t done = 0;
+  while (done < data.size())
+  {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return ::fsync(fd) == 0;
+}
+}  // namespace
+
 bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error)
 {
   auto endsWith = [&path](const char* suffix) {
@@ -290,19 +318,46 @@ bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::
     setError(error, "octree file '" + path + "' must end in .bt (binary) or .ot (full)");
     return false;
   }
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  bool ok = false;
+  // Serialised first, so a failing disk shows as a write() error with its errno (a full disk,
+  // a read-only folder), not a stream's bare fail bit.
+  std::ostringstream body;
+  if (!(binary ? tree.writeBinaryConst(body) : tree.write(body)))
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    ok = out && (binary ? tree.writeBinaryConst(out) : tree.write(out));
-    out.close();
-    ok = ok && !out.fail();
+    setError(error, "cannot serialise the tree for '" + path + "'");
+    return false;
   }
-  if (ok && std::rename(tmp.c_str(), path.c_str()) == 0)
-    return true;
-  std::remove(tmp.c_str());
-  setError(error, "cannot write octree file '" + path + "'");
-  return false;
+  const std::string data = body.str();
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  // O_NOFOLLOW: a symlink planted at the temporary name must not redirect the write.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0)
+  {
+    setError(error, errnoText("cannot create the temporary file for", path) + " (the old file is kept)");
+    return false;
+  }
+  ::fchmod(fd, 0644);  // whatever the umask: octrees are read by other nodes and users
+  const bool written = writeAllAndSync(fd, data);
+  const int write_errno = errno;
+  ::close(fd);
+  if (!written || std::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    const int saved = written ? errno : write_errno;
+    std::remove(tmp.c_str());
+    errno = saved;
+    setError(error, errnoText(written ? "cannot rename the new octree onto" : "cannot write octree file", path) +
+                        " (the old file is kept)");
+    return false;
+  }
+  // The rename itself survives a power cut only once the directory is synced.
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0)
+  {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+  return true;
 }
 
 }  // namespace spatial_change_detection

@@ -36,4 +36,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/builder/pipeline.test DEPENDENCIES octree_builder_node)
   # octomap_server's interface, called as octomap_msgs clients do (GetOctomap, clear_bbx, reconfigure).
   add_rostest(test/builder/octree_builder_services.test DEPENDENCIES octree_builder_node)
+  add_rostest(test/builder/builder_faults.test DEPENDENCIES octree_builder_node)
+  add_rostest(test/builder/builder_time_jump.test DEPENDENCIES octree_builder_node)
 endif()

@@ -55,9 +55,11 @@ std::unique_ptr<octomap::OcTree> toOcTree(std::unique_ptr<octomap::AbstractOcTre
 std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::string* error);
 
 /**
- * Writes a tree to a file, atomically (a temporary file beside it, then a rename: a reader sees the
- * old file or the whole new one): binary format for ".bt", full format for ".ot".
- * @return false (and *error) for another extension or if the file cannot be written.
+ * Writes a tree to a file, atomically and durably (a temporary file beside it, fsynced, renamed
+ * over the target, the directory fsynced: a reader, a crash or a SIGKILL leaves the old file or
+ * the whole new one): binary format for ".bt", full format for ".ot"; mode 0644.
+ * @return false (and *error, with the system's reason, e.g. "No space left on device") for
+ *         another extension or if the file cannot be written; the old file is then untouched.
  */
 bool writeOcTreeFile(const octomap::OcTree& tree, const std::string& path, std::string* error = nullptr);
 

@@ -47,6 +47,8 @@ void BuilderNodeConfig::validate() const
     throw std::invalid_argument("tf_queue_size must be >= 1");
   if (!(crop_margin_m >= 0.0))
     throw std::invalid_argument("crop_margin_m must be >= 0 [m]");
+  if (!(max_pose_jump_m >= 0.0))
+    throw std::invalid_argument("max_pose_jump_m must be >= 0 [m] (0 = no check)");
 }
 
 std::string BuilderNodeConfig::toString() const
@@ -54,7 +56,9 @@ std::string BuilderNodeConfig::toString() const
   std::ostringstream out;
   out << "frame_id " << frame_id << "; " << integrator.toString() << "; searchable_space_file '"
       << searchable_space_file << "'; crop_margin_m " << crop_margin_m << "; publish_rate_hz " << publish_rate_hz << "; save_path '" << save_path
-      << "'; save_on_shutdown " << (save_on_shutdown ? "true" : "false") << "; tf_queue_size " << tf_queue_size;
+      << "'; save_dir '" << save_dir
+      << "'; save_on_shutdown " << (save_on_shutdown ? "true" : "false") << "; tf_queue_size " << tf_queue_size
+      << "; max_pose_jump_m " << max_pose_jump_m;
   return out.str();
 }
 
@@ -72,8 +76,10 @@ BuilderNodeConfig readBuilderNodeConfig(ParamSource& src)
   c.integrator.crop = readCropParams(src);
   c.publish_rate_hz = src.getDouble("publish_rate_hz", c.publish_rate_hz);
   c.save_path = src.getString("save_path", c.save_path);
+  c.save_dir = src.getString("save_dir", c.save_dir);
   c.save_on_shutdown = src.getBool("save_on_shutdown", c.save_on_shutdown);
   c.tf_queue_size = src.getInt("tf_queue_size", c.tf_queue_size);
+  c.max_pose_jump_m = src.getDouble("max_pose_jump_m", c.max_pose_jump_m);
   if (!c.searchable_space_file.empty())
   {
     // The file wins over the params: it is what the searchable-space tool writes.

@@ -5,6 +5,7 @@
 #include <octomap_compat_msgs/Octomap.h>
 
 #include "scd_core/builder/box_clear.h"
+#include "scd_core/confined_path.h"
 #include "spatial_change_detection/builder/changed_cells_cloud.h"
 #include "spatial_change_detection/builder/cloud_conversion.h"
 #include "spatial_change_detection/builder/occupancy_markers.h"
@@ -29,6 +30,9 @@ const char* reasonText(tf2_ros::filter_failure_reasons::FilterFailureReason why)
       return "no transform arrived in time (queue full)";
   }
 }
+
+// tf newer than now by more than this [s] is from before a jump back in time (a looping bag).
+constexpr double kFutureTfS = 1.0;
 
 SensorModelConfig toSensorModel(const OctreeBuilderConfig& c)
 {
@@ -55,6 +59,8 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   , integrator_(config.integrator)
   , tree_(integrator_.makeTree())
   , reconfigure_(ros::NodeHandle(pnh, "sensor_model"))  // names = the ~sensor_model/* rosparams
+  , save_dir_(defaultConfinementDir(config.save_dir, config.save_path))
+  , jump_gate_(config.max_pose_jump_m)
 {
   tf_filter_.registerCallback(&OctreeBuilder::onCloud, this);
   tf_filter_.registerFailureCallback(
@@ -75,8 +81,11 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   reconfigure_.setCallback([this](OctreeBuilderConfig& c, std::uint32_t level) { onReconfigure(c, level); });
   if (config_.publish_rate_hz > 0.)
     publish_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.publish_rate_hz), &OctreeBuilder::onPublishTimer, this);
+  last_now_ = ros::Time::now();
+  clock_check_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &OctreeBuilder::onClockCheck, this);
   publishMaps();  // latched empty map: subscribers know the builder is up and its resolution
-  ROS_INFO("octree_builder: listening on %s; %s", cloud_sub_.getTopic().c_str(), config_.toString().c_str());
+  ROS_INFO("octree_builder: listening on %s; ~save confined to %s; %s", cloud_sub_.getTopic().c_str(), save_dir_.c_str(),
+           config_.toString().c_str());
 }
 
 void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
@@ -92,10 +101,18 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
     ROS_WARN_THROTTLE(5.0, "octree_builder: dropped %zu cloud(s) so far: %s", dropped_, e.what());
     return;
   }
+  const auto& o = t.transform.translation;
+  last_cloud_frame_ = cloud->header.frame_id;
+  if (!jump_gate_.accept(octomap::point3d(o.x, o.y, o.z), cloud->header.stamp.toSec()))
+  {
+    ROS_WARN_THROTTLE(1.0, "octree_builder: refused %zu cloud(s) so far: the sensor jumped %.2f m since the previous "
+                      "cloud (> ~max_pose_jump_m %.2f m), a tf glitch",
+                      jump_gate_.refused(), jump_gate_.lastJumpM(), config_.max_pose_jump_m);
+    return;
+  }
   try
   {
     cloudToPoints(*cloud, toPose(t.transform), &points_);
-    const auto& o = t.transform.translation;
     // Tracking costs a little per updated voxel: only while someone listens.
     const bool track = changes_pub_.getNumSubscribers() > 0;
     const IntegrationStats s =
@@ -124,6 +141,40 @@ void OctreeBuilder::onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud,
   ROS_WARN_THROTTLE(5.0, "octree_builder: dropped %zu cloud(s) so far: no transform from '%s' to '%s' at t=%.3f (%s)",
                     dropped_, cloud->header.frame_id.c_str(), config_.frame_id.c_str(), cloud->header.stamp.toSec(),
                     reasonText(why));
+}
+
+void OctreeBuilder::onClockCheck(const ros::WallTimerEvent&)
+{
+  const ros::Time now = ros::Time::now();
+  // tf2's listener clears its buffer when time goes back, but a tf message of the previous pass
+  // that arrives after that clear is "newest" again, and tf2 then refuses every new transform as
+  // older than newest minus the cache time (TF_OLD_DATA) for a cache length. So: clear whenever
+  // the buffer holds data from the future.
+  ros::Time newest;
+  if (!last_cloud_frame_.empty())
+  {
+    try
+    {
+      newest = tf_buffer_.lookupTransform(config_.frame_id, last_cloud_frame_, ros::Time(0)).header.stamp;
+    }
+    catch (const tf2::TransformException&)
+    {
+    }
+  }
+  const bool back = now < last_now_, stale = newest > now + ros::Duration(kFutureTfS);
+  if (back || stale)
+  {
+    tf_buffer_.clear();
+    tf_filter_.clear();  // clouds stamped in the "future" would wait for their transform
+    jump_gate_.reset();
+    if (back)
+      ROS_WARN("octree_builder: time jumped back %.3f s (a bag loop?): tf buffer and cloud queue cleared",
+               (last_now_ - now).toSec());
+    else
+      ROS_WARN("octree_builder: tf data %.3f s in the future (from before a jump back in time): tf buffer and "
+               "cloud queue cleared", (newest - now).toSec());
+  }
+  last_now_ = now;
 }
 
 void OctreeBuilder::onPublishTimer(const ros::TimerEvent&)
@@ -169,10 +220,20 @@ bool OctreeBuilder::saveToConfiguredPath()
 
 bool OctreeBuilder::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res)
 {
-  // Read at call time, so `rosparam set ~save_path` picks the next file without a restart.
-  const std::string path = pnh_.param("save_path", config_.save_path);
-  std::string error;
-  res.success = writeOcTreeFile(*tree_, path, &error);
+  // Read at call time, so `rosparam set ~save_path` picks the next file without a restart; so
+  // anyone can set it, and it is confined to ~save_dir.
+  const std::string requested = pnh_.param("save_path", config_.save_path);
+  std::string path, error;
+  try
+  {
+    path = confinePath(requested, save_dir_);
+    res.success = writeOcTreeFile(*tree_, path, &error);
+  }
+  catch (const PathError& e)
+  {
+    res.success = false;
+    error = std::string("~save_path refused: ") + e.what();
+  }
   res.message = res.success ? path : error;
   if (res.success)
     ROS_INFO("octree_builder: saved %zu nodes (%zu clouds) to %s", tree_->size(), integrated_, path.c_str());

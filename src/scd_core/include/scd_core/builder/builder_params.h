@@ -41,8 +41,14 @@ struct BuilderNodeConfig
   double crop_margin_m = kDefaultCropMarginM;
   double publish_rate_hz = 1.0;       ///< map publishing rate [Hz]; <= 0: after every cloud
   std::string save_path = "octree.ot";  ///< file for ~save and save_on_shutdown (.ot or .bt)
+  /// ~save writes only inside this directory (~save_path is re-read at each call, and anyone
+  /// can set a rosparam); "" = the directory of save_path at start.
+  std::string save_dir;
   bool save_on_shutdown = false;      ///< write save_path when the node exits
   int tf_queue_size = 5;              ///< clouds waiting for their transform before being dropped
+  /// A cloud whose sensor origin moved more than this [m] since the previous cloud is refused
+  /// (counted, not integrated): a tf glitch must not smear a copy of the scene into the map. 0 = off.
+  double max_pose_jump_m = 0.5;
 
   /** @throws std::invalid_argument naming the bad parameter. */
   void validate() const;

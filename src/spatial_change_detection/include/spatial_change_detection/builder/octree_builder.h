@@ -7,7 +7,7 @@
  *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed),
  *              changed_cells (sensor_msgs/PointCloud2, after each cloud, while subscribed)
  * Services:    octomap_binary, octomap_full (octomap_compat_msgs/GetOctomap = octomap_msgs/GetOctomap),
- *              ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt),
+ *              ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt, only inside ~save_dir),
  *              ~reset (std_srvs/Empty; clears the map),
  *              ~clear_bbx (octomap_compat_msgs/BoundingBoxQuery; the box becomes unknown)
  * Reconfigure: ~sensor_model (cfg/OctreeBuilder.cfg: hit, miss, min, max, max_range)
@@ -37,6 +37,7 @@
 #include "spatial_change_detection/OctreeBuilderConfig.h"
 #include "scd_core/builder/builder_params.h"
 #include "scd_core/builder/fast_integrator.h"
+#include "scd_core/builder/pose_jump_gate.h"
 
 namespace spatial_change_detection
 {
@@ -55,11 +56,14 @@ public:
   bool saveToConfiguredPath();
 
   std::size_t droppedClouds() const { return dropped_; }
+  std::size_t refusedJumps() const { return jump_gate_.refused(); }
 
 private:
   void onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud);
   void onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud, tf2_ros::filter_failure_reasons::FilterFailureReason why);
   void onPublishTimer(const ros::TimerEvent&);
+  /** A bag loop under use_sim_time sends ROS time back: stale tf and queued clouds go. */
+  void onClockCheck(const ros::WallTimerEvent&);
   void publishMaps();
   /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
   bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
@@ -85,6 +89,11 @@ private:
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
   dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
+  ros::WallTimer clock_check_timer_;  // wall: a sim-time timer stalls when time goes back
+  ros::Time last_now_;
+  std::string last_cloud_frame_;  // for the clock check's look at the newest tf
+  std::string save_dir_;  // ~save is confined here (fixed at start)
+  PoseJumpGate jump_gate_;
   ros::Time last_stamp_;
   std::size_t dropped_ = 0, integrated_ = 0;
   bool dirty_ = true;  // map changed since the last publication
