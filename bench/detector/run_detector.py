@@ -3,13 +3,19 @@ import json
 import os
 import platform
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
 
-SIZES = [1, 4, 16, 64]
+SIZES = [1, 4, 16, 64, 256, 1024]
+# 1024 racks need ~5 GiB while their trees are generated and a few minutes in all: SCD_BENCH_MAX_RACKS=256 skips them.
+MAX_RACKS = int(os.environ.get("SCD_BENCH_MAX_RACKS", "1024"))
+ONE_BOX_SIZES = [64, 1024]  # the 1-box-change case: one box removed, the whole map compared again
+RACK_FACE_M2 = 1.2 * 2.0    # aisle-side face of one rack
 RESOLUTION_M = 0.02
 FAST_REPEAT = 7
+FAST_REPEAT_BIG = 3  # from 256 racks on, where one load takes seconds
 THESIS_BUDGET_S = 60.0  # skip thesis where one run is predicted to take longer
 GEB079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt"
 RESULTS = os.path.join("bench", "results", "detector.md")
@@ -52,25 +58,32 @@ def match(report, changes, slack):
     return len(found), len(explained), len(clusters)
 
 
-def scenes(workdir, n):
-    out = os.path.join(workdir, "racks_%d" % n)
+def scenes(workdir, n, one_box=False):
+    out = os.path.join(workdir, "racks_%d%s" % (n, "_one" if one_box else ""))
     os.makedirs(out, exist_ok=True)
-    subprocess.run([find_binary("scd_bench_scenes"), "racks", str(n), str(RESOLUTION_M), out], check=True,
-                   capture_output=True)
+    subprocess.run([find_binary("scd_bench_scenes"), "racks", str(n), str(RESOLUTION_M), out] + (["one"] if one_box else []),
+                   check=True, capture_output=True)
     with open(os.path.join(out, "changes.json")) as f:
-        return out, json.load(f)
+        changes = json.load(f)
+    with open(os.path.join(out, "stats.json")) as f:
+        return out, changes, json.load(f)
+
+
+def repeats(n):
+    return FAST_REPEAT if n < 256 else FAST_REPEAT_BIG
 
 
 def bench_racks(workdir):
     rows, thesis_prev = [], None
-    for n in SIZES:
+    for n in [s for s in SIZES if s <= MAX_RACKS]:
         print("run_detector: %d racks: generating" % n, flush=True)
-        out, changes = scenes(workdir, n)
+        out, changes, stats = scenes(workdir, n)
         model, target = os.path.join(out, "model.bt"), os.path.join(out, "target.bt")
-        print("run_detector: %d racks: fast x%d" % (n, FAST_REPEAT), flush=True)
-        fast, fast_rss = detect(model, target, "fast", FAST_REPEAT, os.path.join(out, "fast.json"))
-        row = {"racks": n, "fast_s": fast["timing"]["median_total_s"], "fast_rss": fast_rss,
-               "size_mb": os.path.getsize(model) / 1e6, "match": match(fast, changes, RESOLUTION_M)}
+        print("run_detector: %d racks: fast x%d" % (n, repeats(n)), flush=True)
+        fast, fast_rss = detect(model, target, "fast", repeats(n), os.path.join(out, "fast.json"))
+        row = {"racks": n, "fast_s": fast["timing"]["median_total_s"], "fast_rss": fast_rss, "stats": stats,
+               "load_s": fast["timing"]["load_s"], "size_mb": os.path.getsize(model) / 1e6,
+               "match": match(fast, changes, RESOLUTION_M)}
         predicted = None if thesis_prev is None else thesis_prev[1] * (n / thesis_prev[0]) ** 2
         if predicted is None or predicted <= THESIS_BUDGET_S:
             print("run_detector: %d racks: thesis" % n, flush=True)
@@ -81,6 +94,21 @@ def bench_racks(workdir):
         else:
             row.update(thesis_predicted_s=predicted)
         rows.append(row)
+        shutil.rmtree(out)  # 1024 racks: ~30 MB of trees per size
+    return rows
+
+
+def bench_one_box(workdir):
+    """The 1-box-change case: one box removed, the whole map compared again (there is no incremental compare)."""
+    rows = []
+    for n in [s for s in ONE_BOX_SIZES if s <= MAX_RACKS]:
+        print("run_detector: %d racks, one box removed: generating" % n, flush=True)
+        out, changes, _ = scenes(workdir, n, one_box=True)
+        fast, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", repeats(n),
+                           os.path.join(out, "fast.json"))
+        rows.append({"racks": n, "fast_s": fast["timing"]["median_total_s"], "rss": rss,
+                     "match": match(fast, changes, RESOLUTION_M), "changes": len(changes)})
+        shutil.rmtree(out)
     return rows
 
 
@@ -106,17 +134,44 @@ def growth(rows):
     return steps
 
 
-def markdown(rows, real):
+def memory_section(rows):
+    lines = ["", "## Memory per m^2 of rack face", "",
+             "Rack face = the aisle side of each rack, 1.2 x 2.0 m. liboctomap = `OcTree::memoryUsage()` of the "
+             "model tree (what liboctomap holds for this map); file = the model's .bt; ours = peak RSS of the whole "
+             "`detect` process per m^2 (model and target trees loaded, plus the comparison).", "",
+             "| racks | rack face [m^2] | tree nodes | liboctomap tree [MiB] | liboctomap [KiB/m^2] | .bt [KiB/m^2] "
+             "| ours: detect peak RSS [MiB] | ours [KiB/m^2] | load both trees [s] |", "|---|---|---|---|---|---|---|---|---|"]
+    for row in rows:
+        face = row["stats"]["rack_face_m2"]
+        mem = row["stats"]["memory_usage_bytes"]
+        lines.append("| %d | %.0f | %d | %.0f | %.0f | %.1f | %.0f | %.0f | %.1f |" % (
+            row["racks"], face, row["stats"]["nodes"], mem / 2 ** 20, mem / 1024 / face, row["size_mb"] * 1e6 / 1024 / face,
+            row["fast_rss"], row["fast_rss"] * 1024 / face, row["load_s"]))
+    return lines
+
+
+def one_box_section(one_box):
+    lines = ["", "## 1-box change", "",
+             "Target = model with one box removed; `fast` compares the whole map again (there are no incremental "
+             "cycles yet, so the live issue's <= 20 ms target for 1024 racks is not measured here).", "",
+             "| racks | fast median [ms] | peak RSS [MiB] | changes found / clusters explained / clusters |",
+             "|---|---|---|---|"]
+    for row in one_box:
+        lines.append("| %d | %.1f | %.0f | %d / %d / %d |" % (row["racks"], 1e3 * row["fast_s"], row["rss"], *row["match"]))
+    return lines
+
+
+def markdown(rows, one_box, real):
     lines = ["# Detector benchmark", "",
              "Command: `bench/run_detector.sh` (from the workspace root, devel/setup.bash sourced; `make bench` runs it).",
              "Machine: %s, %d cores (shared with other jobs while measured), %s." % (
                  platform.processor() or platform.machine(), os.cpu_count(), platform.platform()),
              "Cycle = compare + cluster + volume filter, as timed inside `detect` (file loading excluded); "
-             "median of %d runs for `fast`, of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
-             "whole `detect` process (trees loaded + detection)." % FAST_REPEAT,
+             "median of %d runs for `fast` (%d from 256 racks on), of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
+             "whole `detect` process (trees loaded + detection)." % (FAST_REPEAT, FAST_REPEAT_BIG),
              "Detection parameters: the `detect` defaults (robust: tolerance_m 0.04, free_max_probability 0.45, "
              "occupied_min_probability 0.6, missing_ratio 0.05; see the package README).",
-             "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) along an aisle, 2 cm voxels, known "
+             "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) in rows of 64 along aisles (2 m row pitch), 2 cm voxels, known "
              "free aisle + rack volume, built top-down and pruned; target = model with 3 boxes removed and 3 added.",
              "", "| racks | model .bt [MB] | fast median [ms] | thesis median [ms] | thesis / fast | fast peak RSS [MiB] "
              "| thesis peak RSS [MiB] | fast growth per doubling | changes found / clusters explained / clusters |",
@@ -134,10 +189,13 @@ def markdown(rows, real):
         lines.append("| %d | %.2f | %.1f | %s | %s | %.0f | %s | %s | %d / %d / %d |" % (
             row["racks"], row["size_mb"], 1e3 * row["fast_s"], thesis, ratio, row["fast_rss"], thesis_rss,
             "-" if step is None else "%.2fx" % step, *row["match"]))
-    overall = (rows[-1]["fast_s"] / rows[0]["fast_s"]) ** (1.0 / 6.0)
-    lines += ["", "Fast growth per doubling of map size, 1 -> 64 racks overall: %.2fx." % overall,
-              "Targets (issue 3): 1 rack < 10 ms, 64 racks < 200 ms, fast >= 50x thesis at 16 racks, growth <= 2.2x.",
-              "", "## Real map: FR-079 corridor (geb079.bt, 8 cm)", ""]
+    doublings = (rows[-1]["racks"] // rows[0]["racks"]).bit_length() - 1
+    overall = (rows[-1]["fast_s"] / rows[0]["fast_s"]) ** (1.0 / max(doublings, 1))
+    lines += ["", "Fast growth per doubling of map size, 1 -> %d racks overall: %.2fx." % (rows[-1]["racks"], overall),
+              "Targets (issue 3): 1 rack < 10 ms, 64 racks < 200 ms, fast >= 50x thesis at 16 racks, growth <= 2.2x. "
+              "Issue 13: 64 racks <= 40 ms, 1024 racks <= 1 s with <= 2 GiB peak, growth per doubling <= 2.2x."]
+    lines += memory_section(rows) + one_box_section(one_box)
+    lines += ["", "## Real map: FR-079 corridor (geb079.bt, 8 cm)", ""]
     rep = real["report"]
     lines.append("Target = the map with 3 boxes of 0.48 m added in known free space and one 0.8 m area of wall cleared. "
                  "Run with `--semantics spec`: the cleared cells are the front voxel layer of a thicker wall, which "
@@ -151,15 +209,17 @@ def markdown(rows, real):
         1e3 * rep["timing"]["median_total_s"], real["rss"]))
     lines.append("")
     lines.append("Exactly the changes found: %s." % ("yes" if found == len(real["changes"]) == explained == total else "NO"))
+    lines += ["", "Load average at the end of the run (1/5/15 min): %.2f %.2f %.2f" % os.getloadavg()]
     return "\n".join(lines) + "\n"
 
 
 def main():
     with tempfile.TemporaryDirectory(prefix="scd_bench_detector_") as workdir:
         rows = bench_racks(workdir)
+        one_box = bench_one_box(workdir)
         real = bench_real_map(workdir)
     os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
-    text = markdown(rows, real)
+    text = markdown(rows, one_box, real)
     with open(RESULTS, "w") as f:
         f.write(text)
     print(text)

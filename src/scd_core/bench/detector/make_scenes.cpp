@@ -1,5 +1,6 @@
 // Writes the detector benchmark's model/target octree pairs and the changes between them.
-//   scd_bench_scenes racks N RES OUTDIR   N racks at RES [m]: 3 boxes removed, 3 added
+//   scd_bench_scenes racks N RES OUTDIR [one]   N racks at RES [m]: 3 boxes removed, 3 added
+//     (one: a single box removed); OUTDIR/stats.json: liboctomap's memoryUsage of the model tree
 //   scd_bench_scenes map IN.bt OUTDIR     a real map: 3 boxes added in free space, one area cleared
 // OUTDIR gets model.bt, target.bt and changes.json ([{kind, min, max}] in metres).
 #include <array>
@@ -47,27 +48,43 @@ bool save(const octomap::OcTree& tree, const std::string& path)
   return error.empty();
 }
 
-int racks(int n, double resolution, const std::string& dir)
+/// liboctomap's own figures for a tree: what it holds in memory, for memory per m^2 of rack face.
+void writeStats(const std::string& path, const octomap::OcTree& tree, int racks)
+{
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    return;
+  std::fprintf(f, "{\"memory_usage_bytes\": %zu, \"nodes\": %zu, \"leaves\": %zu, \"rack_face_m2\": %.3f}\n",
+               tree.memoryUsage(), tree.size(), tree.getNumLeafNodes(), racks * 1.2 * 2.0);
+  std::fclose(f);
+}
+
+/// changes = 3: 3 boxes removed and 3 added; changes = 1: one box removed (the 1-box-change case).
+int racks(int n, double resolution, const std::string& dir, int changes_made)
 {
   scd_bench::Scene model = scd_bench::rackScene(n), target = model;
   const std::vector<BoundingBox> slots = scd_bench::boxSlots(n);
   std::vector<Change> changes;
   const std::size_t boxes_before = target.objects.size() - slots.size() - 1;  // slots come last but the floor
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < changes_made; ++k)
   {
     // Spread over the map: rack k*n/3, lower shelves alternating, a different box position each.
     const std::size_t slot = static_cast<std::size_t>((k * n) / 3) * 6 + (k % 2) * 3 + k % 3;
     target.objects[boxes_before + slot] = BoundingBox();         // empty box: removed
     changes.push_back({ "missing", slots[slot] });
-    BoundingBox added = BoundingBox::fromMinMax({ slots[slot].min()[0], 0.1, 1.72 }, { slots[slot].max()[0], 0.5, 1.92 },
-                                                scd::BoxState::Occupied);  // onto the top shelf
+    if (changes_made == 1)
+      break;
+    const BoundingBox added = BoundingBox::fromMinMax({ slots[slot].min()[0], slots[slot].min()[1], 1.72 },
+                                                      { slots[slot].max()[0], slots[slot].max()[1], 1.92 },
+                                                      scd::BoxState::Occupied);  // onto the top shelf
     target.objects.push_back(added);
     changes.push_back({ "exceeding", added });
   }
-  if (!save(*scd_bench::buildTree(model, resolution), dir + "/model.bt") ||
-      !save(*scd_bench::buildTree(target, resolution), dir + "/target.bt"))
+  const std::unique_ptr<octomap::OcTree> model_tree = scd_bench::buildTree(model, resolution);
+  if (!save(*model_tree, dir + "/model.bt") || !save(*scd_bench::buildTree(target, resolution), dir + "/target.bt"))
     return 1;
   writeChanges(dir + "/changes.json", changes);
+  writeStats(dir + "/stats.json", *model_tree, n);
   return 0;
 }
 
@@ -155,10 +172,10 @@ int realMap(const std::string& in, const std::string& dir)
 int main(int argc, char** argv)
 {
   const std::string mode = argc > 1 ? argv[1] : "";
-  if (mode == "racks" && argc == 5)
-    return racks(std::stoi(argv[2]), std::stod(argv[3]), argv[4]);
+  if (mode == "racks" && (argc == 5 || (argc == 6 && std::string(argv[5]) == "one")))
+    return racks(std::stoi(argv[2]), std::stod(argv[3]), argv[4], argc == 6 ? 1 : 3);
   if (mode == "map" && argc == 4)
     return realMap(argv[2], argv[3]);
-  std::cerr << "usage: scd_bench_scenes racks N RES OUTDIR | scd_bench_scenes map IN.bt OUTDIR\n";
+  std::cerr << "usage: scd_bench_scenes racks N RES OUTDIR [one] | scd_bench_scenes map IN.bt OUTDIR\n";
   return 2;
 }

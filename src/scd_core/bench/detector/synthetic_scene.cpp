@@ -1,5 +1,7 @@
 #include "synthetic_scene.h"
 
+#include <algorithm>
+
 namespace scd_bench
 {
 namespace
@@ -8,6 +10,13 @@ using spatial_change_detection::Cell;
 using spatial_change_detection::Vec3;
 
 constexpr double kRackPitchM = 1.4;  // rack width 1.2 m + 0.2 m gap
+// Rows of racks, each with its aisle in front: keeps a warehouse-sized map inside the octree's
+// +-655 m key range at 2 cm (one row of 1024 racks would be 1.4 km long).
+constexpr int kRacksPerRow = 64;
+constexpr double kRowPitchM = 2.0;  // aisle 1.2 m + rack 0.6 m + 0.2 m gap
+
+double rackX(int r) { return (r % kRacksPerRow) * kRackPitchM + 0.01; }
+double rowY(int r) { return (r / kRacksPerRow) * kRowPitchM; }
 
 /// OcTree whose root can be created directly (it is protected in liboctomap).
 class DirectTree : public octomap::OcTree
@@ -93,10 +102,10 @@ std::vector<BoundingBox> boxSlots(int racks)
   std::vector<BoundingBox> slots;
   for (int r = 0; r < racks; ++r)
   {
-    const double x = r * kRackPitchM + 0.01;
+    const double x = rackX(r), y = rowY(r);
     for (double z : { 0.32, 1.02 })  // on the two lower shelves
       for (double dx : { 0.08, 0.45, 0.82 })
-        slots.push_back(span(x + dx, 0.1, z, x + dx + 0.3, 0.5, z + 0.2));
+        slots.push_back(span(x + dx, y + 0.1, z, x + dx + 0.3, y + 0.5, z + 0.2));
   }
   return slots;
 }
@@ -104,20 +113,26 @@ std::vector<BoundingBox> boxSlots(int racks)
 Scene rackScene(int racks)
 {
   Scene scene;
-  // Known space: the aisle in front of the racks and the racks' own volume, 2.2 m high.
-  scene.observed.push_back(BoundingBox::fromMinMax({ -0.2, -1.2, 0.0 }, { racks * kRackPitchM, 0.7, 2.2 }));
+  // Known space: per row, the aisle in front of the racks and the racks' own volume, 2.2 m high.
+  for (int first = 0; first < racks; first += kRacksPerRow)
+  {
+    const double y = rowY(first), x_end = std::min(racks - first, kRacksPerRow) * kRackPitchM;
+    scene.observed.push_back(BoundingBox::fromMinMax({ -0.2, y - 1.2, 0.0 }, { x_end, y + 0.7, 2.2 }));
+  }
   for (int r = 0; r < racks; ++r)
   {
-    const double x = r * kRackPitchM + 0.01;
+    const double x = rackX(r), y = rowY(r);
     for (double px : { x, x + 1.16 })
-      for (double py : { 0.0, 0.56 })
+      for (double py : { y, y + 0.56 })
         scene.objects.push_back(span(px, py, 0.0, px + 0.04, py + 0.04, 2.0));  // uprights
     for (double z : { 0.3, 1.0, 1.7 })
-      scene.objects.push_back(span(x, 0.0, z, x + 1.2, 0.6, z + 0.02));  // shelves
+      scene.objects.push_back(span(x, y, z, x + 1.2, y + 0.6, z + 0.02));  // shelves
   }
-  for (const BoundingBox& slot : boxSlots(racks))
-    scene.objects.push_back(slot);
-  scene.objects.push_back(span(-0.2, -1.2, -0.04, racks * kRackPitchM, 0.7, 0.0));  // floor
+  // The floor is the last object (make_scenes relies on it).
+  const std::vector<BoundingBox> slots = boxSlots(racks);
+  scene.objects.insert(scene.objects.end(), slots.begin(), slots.end());
+  const double floor_x = std::min(racks, kRacksPerRow) * kRackPitchM, floor_y = rowY(racks - 1);
+  scene.objects.push_back(span(-0.2, -1.2, -0.04, floor_x, floor_y + 0.7, 0.0));  // floor
   return scene;
 }
 
