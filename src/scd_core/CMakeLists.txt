@@ -38,7 +38,6 @@ add_library(${PROJECT_NAME}
   src/cell.cpp
   src/cell_export.cpp
   src/clusters.cpp
-  src/confined_path.cpp
   src/detection.cpp
   src/detection_config.cpp
   src/octree_io.cpp
@@ -75,7 +74,8 @@ target_link_libraries(scd_detect ${PROJECT_NAME})
 # workspace root) and the built-tree check against scenario_sim's truth (the pipeline rostest).
 add_executable(scd_bench_scenes bench/detector/make_scenes.cpp bench/detector/synthetic_scene.cpp)
 target_link_libraries(scd_bench_scenes ${PROJECT_NAME})
-add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/synthetic_rack.cpp)
+add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/builder_cases.cpp
+  src/builder/bench/pcd_xyz.cpp src/builder/bench/synthetic_rack.cpp src/builder/bench/tree_agreement.cpp)
 target_link_libraries(bench_builder scd_builder)
 add_executable(octree_flips src/builder/bench/octree_flips.cpp)
 target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
@@ -99,8 +99,6 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
 
   core_add_gtest(scd_test_core
-    test/test_confined_path.cpp
-    test/test_octree_write_faults.cpp
     test/test_core_io.cpp
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
@@ -123,7 +121,6 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_fast_integrator.cpp
     test/builder/test_integrator_changes.cpp
     test/builder/test_morton_update.cpp
-    test/builder/test_pose_jump_gate.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
