@@ -38,6 +38,7 @@ add_library(${PROJECT_NAME}
   src/cell.cpp
   src/cell_export.cpp
   src/clusters.cpp
+  src/confined_path.cpp
   src/detection.cpp
   src/detection_config.cpp
   src/octree_io.cpp
@@ -99,6 +100,8 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
 
   core_add_gtest(scd_test_core
+    test/test_confined_path.cpp
+    test/test_octree_write_faults.cpp
     test/test_core_io.cpp
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
@@ -121,6 +124,7 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_fast_integrator.cpp
     test/builder/test_integrator_changes.cpp
     test/builder/test_morton_update.cpp
+    test/builder/test_pose_jump_gate.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
