@@ -2,7 +2,10 @@
 
 An object that is in both recordings with the same id and bounds is *unmoving*; one only in the
 model (or moved) is a *missing* change at its model bounds; one only in the target (or moved) is an
-*exceeding* change at its target bounds. Fixtures (racks, the floor) are never changes.
+*exceeding* change at its target bounds. An object moved along one axis by less than its own size
+still fills the overlap of its two places in both recordings, which no comparison can call a
+change: its changes are the parts of each place outside the other (as the real sets' per-pixel
+truth counts only what moved). Fixtures (racks, the floor) are never changes.
 """
 from dataclasses import dataclass, field
 
@@ -76,8 +79,33 @@ def pair_truth(model, target):
         if m is not None and t is not None and same_place(m, t):
             truth.unmoving.append(t)
             continue
+        if m is not None and t is not None:
+            m, t = outside_part(m, t), outside_part(t, m)
         if m is not None:
             truth.missing.append(m)
         if t is not None:
             truth.exceeding.append(t)
     return truth
+
+
+def outside_part(box, other):
+    """The part of box outside other, when that part is a box (other overlaps it from one side
+    along one axis); else box itself."""
+    lo, hi = list(box.min), list(box.max)
+    cut = None
+    for axis in range(3):
+        a, b, oa, ob = box.min[axis], box.max[axis], other.min[axis], other.max[axis]
+        if ob <= a or oa >= b:
+            return box                       # no overlap
+        if oa <= a and ob >= b:
+            continue                         # other spans box on this axis
+        if cut is not None or (oa > a and ob < b):
+            return box                       # overlap from more than one side: not a box
+        cut = axis
+        if oa > a:
+            hi[axis] = oa
+        else:
+            lo[axis] = ob
+    if cut is None:
+        return box                           # box inside other: leave the whole box
+    return Box(box.id, tuple(lo), tuple(hi), box.type)

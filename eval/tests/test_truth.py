@@ -27,7 +27,21 @@ def test_added_removed_moved_and_unmoving_objects():
     assert [b.id for b in t.missing] == ["b", "m"]
     assert [b.id for b in t.exceeding] == ["c", "m"]    # moved = missing + exceeding
     assert t.counts() == (2, 2, 1)
-    assert t.missing[1].min == (4.0, 0.0, 0.0) and t.exceeding[1].min == (4.5, 0.0, 0.0)
+    assert t.missing[1].min == (4.0, 0.0, 0.0) and t.exceeding[1].max == (5.5, 1.0, 1.0)
+
+
+def test_an_object_moved_by_less_than_its_size_changes_only_outside_its_overlap():
+    model = boxes_from_truth({"objects": [obj("m", (4, 0, 0), (5, 1, 1)),
+                                          obj("d", (0, 0, 0), (1, 1, 1))]})
+    target = boxes_from_truth({"objects": [obj("m", (4.3, 0, 0), (5.3, 1, 1)),
+                                           obj("d", (0.5, 0.5, 0), (1.5, 1.5, 1))]})
+    t = pair_truth(model, target)
+    missing, exceeding = ({b.id: b for b in t.changes(k)} for k in ("missing", "exceeding"))
+    assert (missing["m"].min, missing["m"].max) == ((4.0, 0.0, 0.0), (4.3, 1.0, 1.0))
+    assert (exceeding["m"].min, exceeding["m"].max) == ((5.0, 0.0, 0.0), (5.3, 1.0, 1.0))
+    # moved diagonally: what changed is an L, not a box, so the whole places stay the truth
+    assert (missing["d"].min, missing["d"].max) == ((0.0, 0.0, 0.0), (1.0, 1.0, 1.0))
+    assert (exceeding["d"].min, exceeding["d"].max) == ((0.5, 0.5, 0.0), (1.5, 1.5, 1.0))
 
 
 def test_fixtures_are_never_changes():
