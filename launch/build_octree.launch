@@ -9,6 +9,8 @@
   <arg name="bag" doc="bag to play (absolute path)"/>
   <arg name="rate" default="1.0" doc="playback speed factor (rosbag play -r); the builder keeps up with 1.0 at QVGA/VGA"/>
   <arg name="exit_at_end" default="false" doc="shut everything down when the bag ends (with save_on_exit: a one-shot bag to file)"/>
+  <arg name="loop" default="false" doc="replay the bag forever (rosbag play --loop), e.g. for a soak run"/>
+  <arg name="start_delay_s" default="2.0" doc="wait before playing [s] (rosbag play --delay), so the builder is up and subscribed"/>
   <arg name="config" default="$(dirname)/../config/builder.yaml" doc="builder parameters (every one commented there); the args below override some"/>
   <arg name="resolution" default="0.05" doc="leaf size [m]"/>
   <arg name="fixed_frame" default="world" doc="REP 105 fixed frame the map is built in, the builder's ~frame_id (map on a mobile robot, world for a fixed arm)"/>
@@ -23,6 +25,8 @@
     <arg name="bag" value="$(arg bag)"/>
     <arg name="rate" value="$(arg rate)"/>
     <arg name="exit_at_end" value="$(arg exit_at_end)"/>
+    <arg name="loop" value="$(arg loop)"/>
+    <arg name="start_delay_s" value="$(arg start_delay_s)"/>
     <arg name="rgb" value="false"/>
   </include>
 

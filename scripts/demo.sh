@@ -32,8 +32,8 @@ rosrun scenario_sim make_scenario "$out/before_scene.yaml" --trajectory aisle --
 rosrun scenario_sim make_scenario "$out/after_scene.yaml" --trajectory aisle --frames 40 --seed 2 --out "$out/after.bag"
 
 step "3. octrees from the recordings (2 cm, full .ot: the detector weighs each leaf's probability)"
-rosrun spatial_change_detection build_octree --bag "$out/before.bag" --out "$out/before.ot" --resolution 0.02
-rosrun spatial_change_detection build_octree --bag "$out/after.bag" --out "$out/after.ot" --resolution 0.02
+rosrun scd_core build_octree --bag "$out/before.bag" --out "$out/before.ot" --resolution 0.02
+rosrun scd_core build_octree --bag "$out/after.bag" --out "$out/after.ot" --resolution 0.02
 
 step "4. offline detection, both modes"
 rosrun wm_json_bridge wm_to_regions "$model" --out "$out/regions.yaml"

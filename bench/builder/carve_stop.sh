@@ -13,7 +13,7 @@ res=${RES:-0.02}; frames=${FRAMES:-40}; stops=${STOPS:-0 0.02 0.04 0.06 0.1}; da
 calib=${CALIB:-1}; sim_args=(); [ "$calib" = 1 ] || sim_args=(--no-calibration-error)
 mkdir -p "$data" bench/results
 find_exe() { catkin_find --first-only "$1" "$2" 2>/dev/null || true; }
-build=$(find_exe spatial_change_detection build_octree); flips=$(find_exe scd_core octree_flips)
+build=$(find_exe scd_core build_octree); flips=$(find_exe scd_core octree_flips)
 iou=$(find_exe scd_core octree_truth_iou)
 for e in "$build" "$flips" "$iou"; do [ -x "$e" ] || { echo "carve_stop.sh: build the workspace first" >&2; exit 1; }; done
 for seed in 1 2; do

@@ -128,7 +128,7 @@ class Pipeline:
 
     def build_octree(self, bag, resolution_m=None, searchable=None, extra_args=()):
         """Path of the .ot octree built from a bag by build_octree."""
-        exe, ident = self._tool("spatial_change_detection", "build_octree")
+        exe, ident = self._tool("scd_core", "build_octree")
         args = list(extra_args)
         if resolution_m:
             args += ["--resolution", str(resolution_m)]

@@ -7,7 +7,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+# The message and bag packages are for the build_octree CLI's bag reader only (scd_bag_reader
+# below); nothing else in the package sees their headers or links them.
+find_package(catkin REQUIRED COMPONENTS geometry_msgs rosbag_storage rostime sensor_msgs tf2 tf2_msgs)
 find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
@@ -56,6 +58,7 @@ add_library(scd_builder
   src/builder/fast_integrator.cpp
   src/builder/integrator_config.cpp
   src/builder/morton_update.cpp
+  src/builder/packed_cloud.cpp
   src/builder/searchable_space.cpp
   src/builder/yaml_param_source.cpp
 )
@@ -71,6 +74,15 @@ add_executable(scd_detect
 set_target_properties(scd_detect PROPERTIES OUTPUT_NAME detect)
 target_link_libraries(scd_detect ${PROJECT_NAME})
 
+# The bag reader, the only ROS-touching code of the package (rosbag_storage and message headers,
+# no roscpp), private to the CLI: rosrun scd_core build_octree --bag X.bag --out X.ot
+add_library(scd_bag_reader STATIC src/cli/bag_integration.cpp)
+target_include_directories(scd_bag_reader SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(scd_bag_reader scd_builder ${catkin_LIBRARIES})
+add_executable(scd_build_octree src/cli/build_octree_main.cpp)
+set_target_properties(scd_build_octree PROPERTIES OUTPUT_NAME build_octree)
+target_link_libraries(scd_build_octree scd_bag_reader)
+
 # Benchmarks (bench/run_detector.sh, bench/run_builder.sh, bench/builder/carve_stop.sh at the
 # workspace root) and the built-tree check against scenario_sim's truth (the pipeline rostest).
 add_executable(scd_bench_scenes bench/detector/make_scenes.cpp bench/detector/synthetic_scene.cpp)
@@ -83,7 +95,7 @@ target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
 add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
 target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS bench_builder octree_flips octree_truth_iou scd_bench_scenes scd_builder ${PROJECT_NAME} scd_detect
+install(TARGETS bench_builder octree_flips octree_truth_iou scd_bench_scenes scd_build_octree scd_builder ${PROJECT_NAME} scd_detect
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -124,9 +136,16 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_fast_integrator.cpp
     test/builder/test_integrator_changes.cpp
     test/builder/test_morton_update.cpp
+    test/builder/test_packed_cloud.cpp
     test/builder/test_pose_jump_gate.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
   target_link_libraries(scd_test_builder_core scd_builder)
+
+  # build_octree's bag reader on bags the test writes with rosbag_storage.
+  core_add_gtest(scd_test_bag_reader test/cli/test_bag_integration.cpp)
+  target_include_directories(scd_test_bag_reader PRIVATE src/cli)
+  target_include_directories(scd_test_bag_reader SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(scd_test_bag_reader scd_bag_reader ${catkin_LIBRARIES})
 endif()

@@ -13,7 +13,6 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   message_filters
   octomap_compat_msgs
-  rosbag
   roscpp
   scd_core
   scd_msgs
@@ -21,7 +20,6 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   std_srvs
   tf2
-  tf2_msgs
   tf2_ros
   visualization_msgs
 )
@@ -34,7 +32,7 @@ catkin_package(
   LIBRARIES scd_ros_conversions scd_builder_ros
   CATKIN_DEPENDS
     diagnostic_msgs dynamic_reconfigure geometry_msgs message_filters
-    octomap_compat_msgs rosbag roscpp scd_core scd_msgs sensor_msgs std_msgs std_srvs tf2 tf2_msgs tf2_ros visualization_msgs
+    octomap_compat_msgs roscpp scd_core scd_msgs sensor_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs
   DEPENDS OCTOMAP
 )
 

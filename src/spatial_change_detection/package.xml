@@ -5,7 +5,7 @@
   <description>
     Finds where a target OctoMap octree disagrees with a model (a reference octree, or free and
     occupied regions): exceeding and missing inconsistencies, clustered, with centre, volume and
-    bounds. A ROS-free C++ core, the detector and octree builder nodes, and offline CLIs.
+    bounds. The detector and octree builder nodes and their ROS adapters over scd_core.
   </description>
   <maintainer email="dev@example.com">SCD developers</maintainer>
   <license>BSD-3-Clause</license>
@@ -18,7 +18,6 @@
   <depend>message_filters</depend>
   <depend>octomap</depend>
   <depend>octomap_compat_msgs</depend>
-  <depend>rosbag</depend>
   <depend>roscpp</depend>
   <depend>scd_core</depend>
   <depend>scd_msgs</depend>
@@ -26,12 +25,12 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2</depend>
-  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
 
   <test_depend>genpy</test_depend>
   <test_depend>octomap_file_tools</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>

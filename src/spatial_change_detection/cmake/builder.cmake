@@ -1,5 +1,5 @@
-# Targets of the octree builder part (octree_builder_node, the build_octree CLI, tests). The
-# ROS-free integrator is scd_core's scd_builder.
+# Targets of the octree builder part (octree_builder_node, tests). The ROS-free integrator and
+# the bag-reading build_octree CLI are scd_core's.
 
 # ROS glue: PointCloud2 conversions and the node class (topics, tf filter, services, reconfigure).
 add_library(scd_builder_ros
@@ -14,11 +14,7 @@ target_link_libraries(scd_builder_ros scd_ros_conversions ${catkin_LIBRARIES})
 add_executable(octree_builder_node src/builder/octree_builder_node.cpp)
 target_link_libraries(octree_builder_node scd_builder_ros)
 
-# Offline CLI: bag -> octree file, reading depth/clouds and tf with the rosbag C++ API.
-add_executable(build_octree src/builder/bag_integration.cpp src/builder/build_octree_main.cpp)
-target_link_libraries(build_octree scd_builder_ros)
-
-install(TARGETS build_octree octree_builder_node scd_builder_ros
+install(TARGETS octree_builder_node scd_builder_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -1,10 +1,11 @@
 /**
  * @file bag_integration.h
  * @brief Builds an octree straight from a bag: depth images (or PointCloud2) + /tf + /tf_static,
- *        without a ROS master or playback (the build_octree CLI).
+ *        without a ROS master or playback (the build_octree CLI). Private to the CLI: its .cpp is
+ *        the one place in scd_core that reads rosbag and message types; this header stays ROS-free.
  */
-#ifndef SPATIAL_CHANGE_DETECTION_BUILDER_BAG_INTEGRATION_H
-#define SPATIAL_CHANGE_DETECTION_BUILDER_BAG_INTEGRATION_H
+#ifndef SCD_CORE_CLI_BAG_INTEGRATION_H
+#define SCD_CORE_CLI_BAG_INTEGRATION_H
 
 #include <cstddef>
 #include <functional>
@@ -54,4 +55,4 @@ BagStats integrateBag(const BagSourceOptions& options, FastIntegrator& integrato
 }  // namespace builder
 }  // namespace spatial_change_detection
 
-#endif  // SPATIAL_CHANGE_DETECTION_BUILDER_BAG_INTEGRATION_H
+#endif  // SCD_CORE_CLI_BAG_INTEGRATION_H

@@ -6,9 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <ros/time.h>
-
-#include "spatial_change_detection/builder/bag_integration.h"
+#include "bag_integration.h"
 #include "scd_core/builder/builder_params.h"
 #include "scd_core/octree_io.h"
 #include "scd_core/builder/searchable_space.h"
@@ -130,7 +128,6 @@ int run(const Args& a)
 
 int main(int argc, char** argv)
 {
-  ros::Time::init();
   Args args;
   try
   {

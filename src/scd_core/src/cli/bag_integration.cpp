@@ -1,4 +1,4 @@
-#include "spatial_change_detection/builder/bag_integration.h"
+#include "bag_integration.h"
 
 #include <chrono>
 #include <cstdint>
@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <ros/time.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -15,8 +16,8 @@
 #include <tf2/exceptions.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "spatial_change_detection/builder/cloud_conversion.h"
 #include "scd_core/builder/depth_to_points.h"
+#include "scd_core/builder/packed_cloud.h"
 
 namespace spatial_change_detection
 {
@@ -86,7 +87,8 @@ public:
       if (const auto img = m.instantiate<sensor_msgs::Image>())
         handleDepth(*img);
       else if (const auto cloud = m.instantiate<sensor_msgs::PointCloud2>())
-        integrate(cloud->header, [&](const octomath::Pose6D& pose) { cloudToPoints(*cloud, pose, &points_); });
+        integrate(cloud->header,
+                  [&](const octomath::Pose6D& pose) { packedCloudToPoints(packedCloudOf(*cloud), pose, &points_); });
       else
         ++stats.bad;
     }
@@ -131,7 +133,7 @@ private:
       ++stats.no_tf;
       return;
     }
-    to_world(toPose(t.transform));
+    to_world(poseOf(t.transform));
     const auto& o = t.transform.translation;
     const auto t0 = std::chrono::steady_clock::now();
     integrator_.integrate(points_, octomap::point3d(o.x, o.y, o.z), tree_);
@@ -151,6 +153,8 @@ private:
 BagStats integrateBag(const BagSourceOptions& options, FastIntegrator& integrator, octomap::OcTree& tree,
                       const ProgressCallback& progress)
 {
+  // Without a node, ros::Time (read by rosbag and tf2's buffer) must be set to wall time by hand.
+  ros::Time::init();
   try
   {
     rosbag::Bag bag(options.bag_path, rosbag::bagmode::Read);
