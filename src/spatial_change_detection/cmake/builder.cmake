@@ -12,7 +12,7 @@ add_dependencies(scd_builder_ros ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGET
 target_link_libraries(scd_builder_ros scd_ros_conversions ${catkin_LIBRARIES})
 
 add_executable(octree_builder_node src/builder/octree_builder_node.cpp)
-target_link_libraries(octree_builder_node scd_builder_ros)
+target_link_libraries(octree_builder_node scd_builder_ros scd_master_reconnect)
 
 install(TARGETS octree_builder_node scd_builder_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

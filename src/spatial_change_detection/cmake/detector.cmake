@@ -6,6 +6,10 @@ add_library(scd_ros_conversions src/octomap_conversions.cpp)
 add_dependencies(scd_ros_conversions ${catkin_EXPORTED_TARGETS})
 target_link_libraries(scd_ros_conversions ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
 
+# Re-registration with a restarted roscore (detector and builder nodes).
+add_library(scd_master_reconnect src/common/master_reconnect.cpp)
+target_link_libraries(scd_master_reconnect ${catkin_LIBRARIES})
+
 # The node: mode:=octree|regions, see README.
 add_executable(detector_node
   src/node/cells_cloud.cpp
@@ -15,9 +19,9 @@ add_executable(detector_node
   src/node/ros_params.cpp
 )
 add_dependencies(detector_node ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS} ${${PROJECT_NAME}_EXPORTED_TARGETS})
-target_link_libraries(detector_node scd_ros_conversions ${catkin_LIBRARIES})
+target_link_libraries(detector_node scd_ros_conversions scd_master_reconnect ${catkin_LIBRARIES})
 
-install(TARGETS detector_node scd_ros_conversions
+install(TARGETS detector_node scd_master_reconnect scd_ros_conversions
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

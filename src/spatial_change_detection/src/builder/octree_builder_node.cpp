@@ -2,6 +2,7 @@
 #include <ros/ros.h>
 
 #include "spatial_change_detection/builder/octree_builder.h"
+#include "spatial_change_detection/master_reconnect.h"
 #include "ros_param_source.h"
 
 int main(int argc, char** argv)
@@ -21,6 +22,7 @@ int main(int argc, char** argv)
     return 1;
   }
   sb::OctreeBuilder builder(nh, pnh, config);
+  spatial_change_detection::MasterReconnect reconnect(nh);  // a roscore restart
   ros::spin();
   if (config.save_on_shutdown)
     return builder.saveToConfiguredPath() ? 0 : 1;

@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 
 #include "detector_node.h"
+#include "spatial_change_detection/master_reconnect.h"
 
 int main(int argc, char** argv)
 {
@@ -11,6 +12,7 @@ int main(int argc, char** argv)
   try
   {
     spatial_change_detection::DetectorNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    spatial_change_detection::MasterReconnect reconnect(ros::NodeHandle{});  // a roscore restart
     ros::spin();
   }
   catch (const std::invalid_argument& e)

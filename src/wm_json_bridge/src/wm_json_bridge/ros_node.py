@@ -1,6 +1,6 @@
 """rospy glue of the bridge: params -> BridgeConfig, InconsistencyArray -> Cycle, docs -> String.
 
-The only module of the package that imports rospy or messages.
+With master_reconnect.py, the only modules of the package that import rospy or messages.
 """
 
 import json
@@ -12,6 +12,7 @@ from std_msgs.msg import String
 from .bridge import Bridge
 from .config import BridgeConfig
 from .detections import EXCEEDING, MISSING, Cycle, Detection
+from .master_reconnect import MasterReconnect
 
 _KINDS = {Inconsistency.EXCEEDING: EXCEEDING, Inconsistency.MISSING: MISSING}
 _MODES = {InconsistencyArray.MODE_OCTREE: "octree", InconsistencyArray.MODE_REGIONS: "regions"}
@@ -97,6 +98,7 @@ def main():
     except (ValueError, OSError) as e:
         rospy.logfatal("wm_json_bridge: cannot start: %s" % e)
         return 1
+    reconnect = MasterReconnect()  # noqa: F841 - its thread re-registers after a roscore restart
     rospy.spin()
     node.bridge.close()
     return 0
