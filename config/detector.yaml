@@ -6,6 +6,7 @@
 # --- Input --------------------------------------------------------------------------------------
 mode: octree                 # "octree": model_octomap vs target_octomap; "regions": regions vs target_octomap
 max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
+input_timeout_s: 5.0         # [s] warn every this long, naming the topic, while model or target topic has sent no map yet (> 0)
 fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (map: mobile robot, world: fixed arm); regions and
                              #       searchable files without frame_id are in it; "" = whatever frame the target has
 viewpoints_m: []             # [m] [[x, y, z], ...] sensor positions in fixed_frame (a static camera: its one position): a change

@@ -2,10 +2,12 @@
 <!-- The spatial change detector (SPEC §3), either mode, with optional file publishers and RViz.
      Octree mode, model and target from files:
        roslaunch launch/detect.launch model_file:=$(pwd)/model.bt target_file:=$(pwd)/target.bt
-     Octree mode, live target from the octree builder:
-       roslaunch launch/detect.launch model_file:=$(pwd)/model.ot target_topic:=/octree_builder/octomap
+     Octree mode, live target from launch/build_octree.launch running beside it (it publishes
+     /octomap_full and /octomap_binary):
+       roslaunch launch/detect.launch model_file:=$(pwd)/model.ot target_topic:=/octomap_full
      Regions mode:
-       roslaunch launch/detect.launch mode:=regions regions_file:=$(pwd)/config/regions_example.yaml target_file:=... -->
+       roslaunch launch/detect.launch mode:=regions regions_file:=$(pwd)/config/regions_example.yaml target_file:=$(pwd)/target.ot
+     (spatial_change_detection launch_examples.test launches each example; it must get its maps) -->
 <launch>
   <arg name="mode" default="octree" doc="octree (model octree vs target octree) or regions (regions vs target octree)"/>
   <arg name="model_topic" default="/model_octomap" doc="model octree topic (octomap_compat_msgs/Octomap, binary or full; octree mode)"/>

@@ -39,4 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/detector_regions.test DEPENDENCIES detector_node)
   add_rostest(test/detector_searchable_params.test DEPENDENCIES detector_node)
   add_rostest(test/detector_cells_cloud.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_silence.test DEPENDENCIES detector_node)
+  # Launches the documented examples (launch/, READMEs); needs scenario_sim and the builder.
+  add_rostest(test/launch_examples.test DEPENDENCIES detector_node octree_builder_node)
 endif()

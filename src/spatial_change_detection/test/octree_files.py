@@ -83,10 +83,17 @@ def tree_body(voxels, binary):
     return bytes(body)
 
 
+def _node_count(node):
+    if not isinstance(node, dict):
+        return 1
+    return 1 + sum(_node_count(child) for child in node.values())
+
+
 def write_tree(path, res, voxels):
     """Writes voxels ({(kx, ky, kz): occupied}) as .bt (binary) or .ot (full) by extension."""
     binary = str(path).endswith(".bt")
     title = "# Octomap OcTree binary file" if binary else "# Octomap OcTree file"
-    header = "%s\nid OcTree\nsize %d\nres %r\ndata\n" % (title, len(voxels), res)
+    # liboctomap's `size` counts every node, inner ones too (octomap_file_tools checks it).
+    header = "%s\nid OcTree\nsize %d\nres %r\ndata\n" % (title, _node_count(_build(voxels)), res)
     with open(path, "wb") as f:
         f.write(header.encode() + tree_body(voxels, binary))

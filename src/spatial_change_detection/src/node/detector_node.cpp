@@ -52,6 +52,8 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                "occupied/known < missing_ratio, so never; set e.g. 0.2");
   }
   tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / node_config_.max_rate_hz), &DetectorNode::tick, this);
+  silence_timer_ = nh_.createWallTimer(ros::WallDuration(node_config_.input_timeout_s), &DetectorNode::checkSilence,
+                                       this);
   ROS_INFO("detector_node: mode %s, fixed_frame '%s', max_rate_hz %.2f, regions_namespace %s, algorithm %s, "
            "exceeding_ratio %.3f, "
            "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_width_m %.3f, min_cells %d, tolerance_m %.3f, "
@@ -117,11 +119,13 @@ bool DetectorNode::decode(const octomap_compat_msgs::Octomap& msg, const std::st
 
 void DetectorNode::modelCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
 {
+  model_heard_ = true;
   decode(*msg, "model", &model_);
 }
 
 void DetectorNode::targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
 {
+  target_heard_ = true;
   decode(*msg, "target", &target_);
 }
 
@@ -136,6 +140,21 @@ void DetectorNode::checkRegions(const ros::WallTimerEvent& /*event*/)
 {
   std::string message;
   reloadRegions(&message);
+}
+
+void DetectorNode::checkSilence(const ros::WallTimerEvent& /*event*/)
+{
+  // A mistyped remap subscribes to a topic nobody publishes and ROS says nothing: say it here.
+  std::vector<const ros::Subscriber*> waiting;
+  if (!target_heard_)
+    waiting.push_back(&target_sub_);
+  if (model_sub_ && !model_heard_)
+    waiting.push_back(&model_sub_);
+  for (const ros::Subscriber* sub : waiting)
+    ROS_WARN("no map received on %s yet (%u publishers; `rostopic info %s`), waiting", sub->getTopic().c_str(),
+             sub->getNumPublishers(), sub->getTopic().c_str());
+  if (waiting.empty())
+    silence_timer_.stop();
 }
 
 bool DetectorNode::reloadRegions(std::string* message)

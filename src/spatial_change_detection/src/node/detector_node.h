@@ -41,6 +41,7 @@ private:
   void reconfigure(DetectorConfig& dynamic, uint32_t level);
   bool reloadService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   void checkRegions(const ros::WallTimerEvent& event);
+  void checkSilence(const ros::WallTimerEvent& event);
   bool reloadRegions(std::string* message);
   void tick(const ros::WallTimerEvent& event);
   bool inputsUsable();
@@ -60,7 +61,8 @@ private:
   ros::Subscriber model_sub_, target_sub_;
   ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_;
   ros::ServiceServer reload_srv_;
-  ros::WallTimer tick_timer_, regions_timer_;
+  ros::WallTimer tick_timer_, regions_timer_, silence_timer_;
+  bool model_heard_ = false, target_heard_ = false;  ///< a message arrived (even a refused one)
   TreeInput model_, target_;
   RegionSet regions_;
   std::string regions_xml_;        ///< last seen regions params, to notice changes

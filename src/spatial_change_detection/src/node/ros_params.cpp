@@ -75,6 +75,8 @@ std::string NodeConfig::validate() const
     return "~max_rate_hz must be > 0";
   if (!(std::isfinite(regions_check_period_s) && regions_check_period_s > 0.0))
     return "~regions_check_period_s must be > 0";
+  if (!(std::isfinite(input_timeout_s) && input_timeout_s > 0.0))
+    return "~input_timeout_s must be > 0";
   return "";
 }
 
@@ -85,6 +87,7 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("max_rate_hz", config.max_rate_hz, config.max_rate_hz);
   pnh.param("regions_namespace", config.regions_namespace, config.regions_namespace);
   pnh.param("regions_check_period_s", config.regions_check_period_s, config.regions_check_period_s);
+  pnh.param("input_timeout_s", config.input_timeout_s, config.input_timeout_s);
   pnh.param("searchable_file", config.searchable_file, config.searchable_file);
   pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
   XmlRpc::XmlRpcValue points;

@@ -25,6 +25,8 @@ struct NodeConfig
   double max_rate_hz = 2.0;                   ///< ~max_rate_hz: detection cycles per second at most, > 0
   std::string regions_namespace = "/regions";  ///< ~regions_namespace: where the regions params live
   double regions_check_period_s = 1.0;        ///< ~regions_check_period_s: param re-read period [s], > 0
+  /// ~input_timeout_s: warn every this long [s], naming the topic, while an input has sent no map yet; > 0
+  double input_timeout_s = 5.0;
   std::string searchable_file;                ///< ~searchable_file: searchable YAML loaded at start ("" = none)
   /// ~fixed_frame: REP 105 fixed frame the octrees must arrive in ("map" on a mobile robot, "world"
   /// for a fixed arm); regions and searchable files without frame_id are taken in it. "" = any.
