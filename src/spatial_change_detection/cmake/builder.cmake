@@ -3,6 +3,7 @@
 
 # ROS glue: PointCloud2 conversions and the node class (topics, tf filter, services, reconfigure).
 add_library(scd_builder_ros
+  src/builder/builder_diagnostics.cpp
   src/builder/changed_cells_cloud.cpp
   src/builder/cloud_conversion.cpp
   src/builder/occupancy_markers.cpp

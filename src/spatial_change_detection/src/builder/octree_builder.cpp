@@ -71,6 +71,8 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
   changes_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("changed_cells", 5);
+  // The global /diagnostics topic, as every ROS driver reports its health.
+  diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
   save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
   reset_srv_ = pnh_.advertiseService("reset", &OctreeBuilder::onReset, this);
   clear_box_srv_ = pnh_.advertiseService("clear_bbx", &OctreeBuilder::onClearBox, this);
@@ -83,6 +85,7 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
     publish_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.publish_rate_hz), &OctreeBuilder::onPublishTimer, this);
   last_now_ = ros::Time::now();
   clock_check_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &OctreeBuilder::onClockCheck, this);
+  diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &OctreeBuilder::onDiagnosticsTimer, this);
   publishMaps();  // latched empty map: subscribers know the builder is up and its resolution
   ROS_INFO("octree_builder: listening on %s; ~save confined to %s; %s", cloud_sub_.getTopic().c_str(), save_dir_.c_str(),
            config_.toString().c_str());
@@ -175,6 +178,19 @@ void OctreeBuilder::onClockCheck(const ros::WallTimerEvent&)
                "cloud queue cleared", (newest - now).toSec());
   }
   last_now_ = now;
+}
+
+void OctreeBuilder::onDiagnosticsTimer(const ros::WallTimerEvent&)
+{
+  BuilderCounters now;
+  now.integrated = integrated_;
+  now.dropped = dropped_;
+  now.refused = jump_gate_.refused();
+  now.tree_nodes = tree_->size();
+  now.resolution_m = tree_->getResolution();
+  diagnostics_pub_.publish(builderDiagnostics(ros::this_node::getName() + ": integration", now, last_reported_,
+                                              ros::Time::now()));
+  last_reported_ = now;
 }
 
 void OctreeBuilder::onPublishTimer(const ros::TimerEvent&)

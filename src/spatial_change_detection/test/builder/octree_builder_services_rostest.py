@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """octree_builder_node as octomap_server's users see it: the GetOctomap services called under
 octomap_msgs's own type name and MD5, ~clear_bbx, ~reset, the sensor model through a
-dynamic_reconfigure client, and the changed_cells cloud. Bad requests get an error and the node
-stays up."""
+dynamic_reconfigure client, the changed_cells cloud and the /diagnostics status. Bad requests get
+an error and the node stays up."""
 import os
 import sys
 import tempfile
@@ -14,6 +14,7 @@ import dynamic_reconfigure.client
 import rospy
 import rostest
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Point, TransformStamped
 from octomap_compat_msgs.srv import BoundingBoxQuery, GetOctomap
 from octomap_file_tools.message import octree_from_message
@@ -187,6 +188,26 @@ class OctreeBuilderServices(unittest.TestCase):
             self.cloud_pub.publish(wall_cloud())
             self.waitFor(lambda: len(clouds) > count, "no changed_cells cloud after the second cloud")
             self.assertEqual(clouds[-1].width, 0)
+        finally:
+            sub.unregister()
+
+    def test_diagnostics_count_the_integrated_clouds(self):
+        statuses = []
+        sub = rospy.Subscriber("/diagnostics", DiagnosticArray,
+                               lambda m: statuses.extend(s for s in m.status if s.name.startswith(NODE)))
+        try:
+            self.waitFor(lambda: statuses, "no /diagnostics status from the builder")
+            self.insertWall()   # ~reset restarts the count: 1 cloud (or more) since
+            integrated = lambda: int({kv.key: kv.value for kv in statuses[-1].values}["integrated"])
+            self.waitFor(lambda: integrated() >= 1, "the status never counted the wall's cloud")
+            before = integrated()
+            self.cloud_pub.publish(wall_cloud())
+            self.waitFor(lambda: integrated() == before + 1, "the status never counted the second cloud")
+            latest = statuses[-1]
+            values = {kv.key: kv.value for kv in latest.values}
+            self.assertEqual(int(values["dropped"]), 0)
+            self.assertEqual(latest.level, DiagnosticStatus.OK)
+            self.assertAlmostEqual(float(values["resolution_m"]), RESOLUTION_M)
         finally:
             sub.unregister()
 

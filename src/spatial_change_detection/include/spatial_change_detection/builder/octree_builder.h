@@ -35,6 +35,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "spatial_change_detection/OctreeBuilderConfig.h"
+#include "spatial_change_detection/builder/builder_diagnostics.h"
 #include "scd_core/builder/builder_params.h"
 #include "scd_core/builder/fast_integrator.h"
 #include "scd_core/builder/pose_jump_gate.h"
@@ -64,6 +65,8 @@ private:
   void onPublishTimer(const ros::TimerEvent&);
   /** A bag loop under use_sim_time sends ROS time back: stale tf and queued clouds go. */
   void onClockCheck(const ros::WallTimerEvent&);
+  /** Wall time: the status must keep coming while a bag is paused or time stands still. */
+  void onDiagnosticsTimer(const ros::WallTimerEvent&);
   void publishMaps();
   /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
   bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
@@ -85,11 +88,13 @@ private:
   std::unique_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud points_;      // reused between clouds
   std::vector<CellChange> changes_;  // likewise
-  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_;
+  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_;
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
   dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
   ros::WallTimer clock_check_timer_;  // wall: a sim-time timer stalls when time goes back
+  ros::WallTimer diagnostics_timer_;
+  BuilderCounters last_reported_;
   ros::Time last_now_;
   std::string last_cloud_frame_;  // for the clock check's look at the newest tf
   std::string save_dir_;  // ~save is confined here (fixed at start)
