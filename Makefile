@@ -2,7 +2,7 @@
 SHELL := /bin/bash
 export PATH := /usr/bin:$(PATH)
 
-.PHONY: deps build test demo bench eval fuzz lint clean
+.PHONY: deps build test demo bench eval fuzz soak lint clean
 
 deps:
 	scripts/install_deps.sh
@@ -25,6 +25,10 @@ eval: build
 # The loaders fuzzed (1 M runs per C++ target, 100 k per Python one); figures in fuzz/results.md.
 fuzz: build
 	scripts/fuzz.sh
+
+# The live chain for 10 minutes at 30 Hz QVGA and 15 Hz VGA; figures in bench/results/soak_*.md.
+soak: build
+	scripts/soak.sh
 
 lint: build
 	catkin_lint -W2 --strict src
