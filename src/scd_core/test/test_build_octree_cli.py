@@ -69,6 +69,14 @@ def test_a_cloud_bag_becomes_an_octree_file(tmp_path, name):
     assert out.read_bytes().startswith(header)
 
 
+def test_progress_into_a_log_is_plain_lines_without_carriage_returns(tmp_path):
+    bag = write_bag(tmp_path / "rec.bag", "camera")
+    r = run("--bag", bag, "--out", tmp_path / "map.bt", "--cloud-topic", "/cloud")
+    assert r.returncode == 0, r.stderr
+    assert "\r" not in r.stderr
+    assert "build_octree: 100%" in r.stderr
+
+
 def test_nothing_integrated_warns_and_exits_3(tmp_path):
     bag = write_bag(tmp_path / "rec.bag", "not_in_tf")
     r = run("--bag", bag, "--out", tmp_path / "map.bt", "--cloud-topic", "/cloud")

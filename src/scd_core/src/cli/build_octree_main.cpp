@@ -2,6 +2,7 @@
 // octree_builder_node. Run with --help for the options.
 #include <cstdio>
 #include <cstdlib>
+#include <unistd.h>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -99,9 +100,22 @@ sb::IntegratorConfig makeConfig(const Args& a)
 
 void drawProgress(std::size_t done, std::size_t total)
 {
+  const int percent = total ? int(100 * done / total) : 100;
+  static const bool terminal = isatty(fileno(stderr));
+  if (!terminal)
+  {
+    // A log file or CI output: one plain line per 10 %, no carriage returns piling up in one line.
+    static int last_decile = -1;
+    if (percent / 10 != last_decile || done == total)
+    {
+      last_decile = percent / 10;
+      std::fprintf(stderr, "build_octree: %3d%% %zu/%zu messages\n", percent, done, total);
+    }
+    return;
+  }
   const int width = 30, filled = total ? int(width * done / total) : width;
   std::fprintf(stderr, "\r[%s%s] %3d%% %zu/%zu messages", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), total ? int(100 * done / total) : 100, done, total);
+               std::string(width - filled, '.').c_str(), percent, done, total);
   if (done == total)
     std::fputc('\n', stderr);
 }
