@@ -143,6 +143,10 @@ if(CATKIN_ENABLE_TESTING)
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
   target_link_libraries(scd_test_builder_core scd_builder)
 
+  core_add_gtest(scd_test_result_json test/cli/test_result_json.cpp src/cli/result_json.cpp)
+  target_include_directories(scd_test_result_json PRIVATE src/cli)
+  target_link_libraries(scd_test_result_json ${PROJECT_NAME})
+
   # build_octree's bag reader on bags the test writes with rosbag_storage.
   core_add_gtest(scd_test_bag_reader test/cli/test_bag_integration.cpp)
   target_include_directories(scd_test_bag_reader PRIVATE src/cli)

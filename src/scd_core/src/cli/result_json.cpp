@@ -1,6 +1,7 @@
 #include "result_json.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace spatial_change_detection
@@ -28,6 +29,8 @@ std::string quote(const std::string& text)
 
 std::string number(double value)
 {
+  if (!std::isfinite(value))
+    return "null";  // JSON has no NaN or infinity: a parser would reject the whole report
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.17g", value);
   return buffer;
