@@ -21,5 +21,6 @@
   <include file="$(dirname)/wm_bridge.launch">
     <arg name="model" value="$(arg world_model)"/>
     <arg name="journal" value="$(arg journal)"/>
+    <arg name="report_min_cycles" value="1"/>  <!-- finished files: the detector runs one cycle -->
   </include>
 </launch>

@@ -8,6 +8,7 @@
   <arg name="updates" default="world_model_updates" doc="topic the JSON documents are published on (for the Logistic Planner)"/>
   <arg name="robot_id" default="robot_1" doc="source robot named in every document"/>
   <arg name="apply_updates" default="false" doc="write new World Model version files for confirmed updates (next to the journal, models/)"/>
+  <arg name="report_min_cycles" default="3" doc="an inconsistency is reported once seen in this many consecutive detector cycles (live: no update for a flicker); 1 for finished maps, which give one cycle"/>
   <arg name="config" default="$(find wm_json_bridge)/config/wm_bridge.yaml" doc="all other bridge parameters, commented"/>
 
   <node pkg="wm_json_bridge" type="wm_json_bridge_node" name="wm_json_bridge" output="screen">
@@ -16,6 +17,7 @@
     <param name="journal_path" type="str" value="$(arg journal)"/>
     <param name="robot_id" type="str" value="$(arg robot_id)"/>
     <param name="apply_updates" type="bool" value="$(arg apply_updates)"/>
+    <param name="report_min_cycles" type="int" value="$(arg report_min_cycles)"/>
     <remap from="inconsistencies" to="$(arg inconsistencies)"/>
     <remap from="world_model_updates" to="$(arg updates)"/>
   </node>

@@ -20,6 +20,10 @@ dedup_distance_m: 0.15            # same inconsistency if centres within this [m
 dedup_volume_ratio_max: 4.0       # ... and volumes within this factor (and same kind and region)
 dedup_max_missed_cycles: 0        # cycles it may be absent before a "cleared" document
 
+# --- confirmation before the first update (live detection: no update for a flicker) -----------------
+report_min_cycles: 3              # an inconsistency is reported once seen in this many consecutive cycles (1 = at once)
+report_min_age_s: 0.0             # ... spanning at least this long between its first and latest cycle [s]
+
 # --- applying confirmed updates to the World Model ------------------------------------------------------
 apply_updates: false              # write a new World Model version for confirmed updates
 confirm_cycles: 3                 # an update is confirmed after this many cycles seen

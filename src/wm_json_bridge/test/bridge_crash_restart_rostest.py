@@ -104,6 +104,7 @@ class CrashRestartTest(unittest.TestCase):
                 "__name:=bridge_under_test",
                 "_journal_path:=" + self.journal,
                 "_model_path:=" + os.path.abspath(model),
+                "_report_min_cycles:=1",  # each D(j) lasts two cycles, and repeats re-send a cycle
                 "inconsistencies:=/test/inconsistencies",
                 "world_model_updates:=/test/updates",
             ]

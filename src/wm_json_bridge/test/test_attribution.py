@@ -44,6 +44,21 @@ def test_missing_named_by_region_id_uses_the_object_directly(attributor):
 def test_missing_in_empty_space_is_unattributed(attributor):
     att = attributor.attribute(det(MISSING, (0.75, 0.2, 0.6)), "world")
     assert att["type"] == "unattributed"
+    # The text alone tells the operator what and where (kind, place), not only why it is unnamed.
+    assert att["text"].startswith("missing space at (0.75, 0.20, 0.60) m")
+    assert att["text"].endswith(": no modelled object covers 30 % of it")
+
+
+def test_unattributed_missing_on_a_rack_level_names_it(attributor):
+    att = attributor.attribute(det(MISSING, (0.75, -0.3, 0.45), (0.03, 0.03, 0.03)), "world")
+    assert att["type"] == "unattributed"
+    assert (att["rack_id"], att["level"]) == ("rack_r1", 0)
+    assert att["text"].startswith("missing space at (0.75, -0.30, 0.45) m on rack rack_r1 level 0: ")
+
+
+def test_without_a_model_the_text_still_names_kind_and_place():
+    att = Attributor(None, BridgeConfig()).attribute(det(EXCEEDING, (1.0, 2.0, 0.5)), "world")
+    assert att["text"] == "exceeding space at (1.00, 2.00, 0.50) m: no World Model loaded"
 
 
 def test_exceeding_in_free_space_is_an_unknown_object_on_the_rack_level(attributor):
@@ -70,6 +85,7 @@ def test_other_frame_is_not_attributed(attributor):
 
 
 def bridge(tmp_path, example_path, **kw):
+    kw.setdefault("report_min_cycles", 1)
     cfg = BridgeConfig(model_path=example_path, journal_path=str(tmp_path / "j.jsonl"), **kw)
     return Bridge(cfg)
 

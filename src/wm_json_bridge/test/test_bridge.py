@@ -19,6 +19,7 @@ NEW_L0 = det(EXCEEDING, (0.75, -0.3, 0.45), (0.1, 0.1, 0.08))
 
 def make(tmp_path, example_path, **kw):
     kw.setdefault("journal_path", str(tmp_path / "j.jsonl"))
+    kw.setdefault("report_min_cycles", 1)  # these tests are about what follows a report
     return Bridge(BridgeConfig(model_path=example_path, **kw))
 
 
@@ -122,7 +123,7 @@ def test_restart_keeps_live_inconsistencies_and_the_sequence(tmp_path, example_p
 
 
 def test_works_without_a_model(tmp_path):
-    b = Bridge(BridgeConfig(journal_path=str(tmp_path / "j.jsonl")))
+    b = Bridge(BridgeConfig(journal_path=str(tmp_path / "j.jsonl"), report_min_cycles=1))
     docs, _ = b.process(cycle(1, [GONE_B3]))
     assert docs[0]["attribution"]["type"] == "unattributed" and docs[0]["world_model"] is None
 

@@ -26,11 +26,12 @@ class Attributor:
     def attribute(self, det, frame_id):
         """Attribution dict of one detection, without the moved pairing (see pair_moved)."""
         if self.model is None:
-            return _unattributed("no World Model loaded")
+            return _unattributed(det, "no World Model loaded")
         if frame_id != self.model.frame_id:
             return _unattributed(
+                det,
                 "inconsistency frame %r is not the World Model frame %r"
-                % (frame_id, self.model.frame_id)
+                % (frame_id, self.model.frame_id),
             )
         if det.kind == MISSING:
             return self._missing(det)
@@ -39,9 +40,15 @@ class Attributor:
     def _missing(self, det):
         obj, fraction = self._object_under(det)
         if obj is None:
-            return _unattributed(
-                "no modelled object covers %.0f %% of it" % (100 * self.config.min_overlap_fraction)
+            out = _unattributed(
+                det,
+                "no modelled object covers %.0f %% of it" % (100 * self.config.min_overlap_fraction),
             )
+            container = self._container_at(det.center)
+            if container is not None:
+                out.update(self._container_fields(container.id))
+                out["text"] = _unattributed_text(det, out["where"], out["reason"])
+            return out
         out = {
             "type": "object_missing",
             "object_id": obj.id,
@@ -187,8 +194,13 @@ def fmt_vec(v):
     return "(%s) m" % ", ".join("%.2f" % x for x in v)
 
 
-def _unattributed(reason):
-    return {"type": "unattributed", "reason": reason, "text": reason}
+def _unattributed(det, reason):
+    """An inconsistency no object explains; its text still names its kind and place."""
+    return {"type": "unattributed", "reason": reason, "text": _unattributed_text(det, "", reason)}
+
+
+def _unattributed_text(det, where, reason):
+    return "%s space at %s%s: %s" % (det.kind, fmt_vec(det.center), " " + where if where else "", reason)
 
 
 def _covered_fraction(det, box):

@@ -13,6 +13,7 @@ import os
 
 from . import versions
 from .attribution import Attributor, moved_attribution
+from .confirmation import Confirmer
 from .detections import EXCEEDING, MISSING, Detection, merge_groups, merge_touching
 from .journal import Journal
 from .model import WorldModel
@@ -36,7 +37,10 @@ class Bridge:
         self.model, self.model_path = self._load_model()
         self.attributor = Attributor(self.model, config)
         self.tracker = Tracker(config)
+        self.confirmer = Confirmer(config)
         self._restore_tracks()
+        for track in self.tracker.tracks.values():
+            self.confirmer.seed(track.detection, track.last_seen)
         #: Documents written while starting (a model_version document a crash kept from the
         #: journal); the node publishes them like any other.
         self.startup_docs = self._journal_unrecorded_version()
@@ -130,6 +134,8 @@ class Bridge:
         # free regions stays one record.
         dets = [part for det in dets for part in self.attributor.split_over_objects(det, cycle.frame_id)]
         dets = self._one_missing_per_object(dets, cycle.frame_id)
+        # Candidates advance even if the journal write below fails: that cycle was seen.
+        dets = self.confirmer.filter(cycle.stamp_s, dets)
         matches, unmatched, ending = self.tracker.match(dets)
         base = self.journal.next_seq
         new_ids = {i: base + n for n, i in enumerate(unmatched)}

@@ -229,9 +229,13 @@ def report_main(argv=None):
     p.add_argument("--journal", required=True, help="journal file (JSON Lines), appended to")
     p.add_argument("--robot", default="robot_1", help="source robot id")
     p.add_argument("--json", action="store_true", help="print documents as JSON lines")
+    p.add_argument("--min-cycles", type=int, default=1,
+                   help="reports an inconsistency must be in, consecutively, before it is journaled "
+                        "(report_min_cycles; default 1: each report is a finished comparison)")
     args = p.parse_args(argv)
     try:
-        cfg = BridgeConfig(model_path=args.model, journal_path=args.journal, robot_id=args.robot)
+        cfg = BridgeConfig(model_path=args.model, journal_path=args.journal, robot_id=args.robot,
+                           report_min_cycles=args.min_cycles)
         bridge = Bridge(cfg)
         cycles = [load_report(path, stamp_s=i) for i, path in enumerate(args.reports)]
     except (ValueError, OSError) as e:

@@ -40,6 +40,11 @@ class BridgeConfig:
     dedup_volume_ratio_max: float = 4.0
     #: Cycles an inconsistency may be absent before it counts as gone ("cleared" document).
     dedup_max_missed_cycles: int = 0
+    #: No update until an inconsistency was seen in this many consecutive cycles (1 = report at
+    #: once): a live detector's growing map disagrees with the model for a cycle or two.
+    report_min_cycles: int = 3
+    #: ... and over at least this much stamp time between its first and latest cycle [s].
+    report_min_age_s: float = 0.0
     #: Apply confirmed updates to the World Model and write each new version to a file.
     apply_updates: bool = False
     #: An update is confirmed once its inconsistency was seen in this many cycles.
@@ -68,6 +73,11 @@ class BridgeConfig:
             _check(math.isfinite(v) and v >= 1, "%s must be >= 1, got %r" % (name, v))
         _check(self.dedup_max_missed_cycles >= 0, "dedup_max_missed_cycles must be >= 0")
         _check(self.confirm_cycles >= 1, "confirm_cycles must be >= 1")
+        _check(self.report_min_cycles >= 1, "report_min_cycles must be >= 1")
+        _check(
+            math.isfinite(self.report_min_age_s) and self.report_min_age_s >= 0,
+            "report_min_age_s must be finite and >= 0, got %r" % self.report_min_age_s,
+        )
         _check(
             not set(self.object_types) & set(self.container_types),
             "a node type cannot be both in object_types and container_types",

@@ -1,0 +1,61 @@
+"""Confirmation before the first report (report_min_cycles, report_min_age_s): no flicker updates."""
+
+from wm_json_bridge.bridge import Bridge
+from wm_json_bridge.config import BridgeConfig
+
+from test_bridge import GONE_B3, NEW_L0, cycle, events
+
+
+def make(tmp_path, example_path, **kw):
+    return Bridge(BridgeConfig(model_path=example_path, journal_path=str(tmp_path / "j.jsonl"), **kw))
+
+
+def run(bridge, per_cycle, period_s=0.1):
+    """Docs of each cycle; per_cycle is a list of detection lists."""
+    return [bridge.process(cycle(1.0 + k * period_s, dets))[0] for k, dets in enumerate(per_cycle)]
+
+
+def test_defaults_confirm_over_three_cycles():
+    assert (BridgeConfig().report_min_cycles, BridgeConfig().report_min_age_s) == (3, 0.0)
+
+
+def test_a_one_cycle_flicker_is_never_reported(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    docs = run(b, [[NEW_L0], [], [GONE_B3], [GONE_B3], [], []])
+    assert all(d == [] for d in docs)
+    assert b.journal.next_seq == 1  # nothing journaled either
+
+
+def test_reported_once_at_the_third_consecutive_cycle_then_cleared_once(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    docs = run(b, [[NEW_L0]] * 5 + [[]])
+    assert [len(d) for d in docs] == [0, 0, 1, 0, 0, 1]
+    assert events(docs[2]) == [("detected", "unknown_object")]
+    assert docs[2][0]["text"].startswith("unknown object at (0.75, -0.30, 0.45) m")
+    assert events(docs[5]) == [("cleared", "unknown_object")]
+
+
+def test_a_gap_restarts_the_count(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    docs = run(b, [[NEW_L0], [NEW_L0], [], [NEW_L0], [NEW_L0], [NEW_L0]])
+    assert [len(d) for d in docs] == [0, 0, 0, 0, 0, 1]
+
+
+def test_min_age_holds_the_report_until_the_change_lasted(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_min_cycles=2, report_min_age_s=0.45)
+    docs = run(b, [[GONE_B3]] * 7)
+    assert [len(d) for d in docs] == [0, 0, 0, 0, 0, 1, 0]  # first at t 1.0, reported at 1.5
+
+
+def test_a_confirmed_change_survives_a_restart_without_clear_or_repeat(tmp_path, example_path):
+    b = make(tmp_path, example_path)
+    assert sum(len(d) for d in run(b, [[GONE_B3]] * 3)) == 1
+    b.close()
+    b2 = make(tmp_path, example_path)
+    docs = run(b2, [[GONE_B3]] * 2 + [[]])
+    assert [events(d) for d in docs] == [[], [], [("cleared", "object_missing")]]
+
+
+def test_one_cycle_config_reports_at_once(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_min_cycles=1)
+    assert [len(d) for d in run(b, [[NEW_L0]])] == [1]
