@@ -6,6 +6,7 @@ from typing import List
 
 import numpy as np
 import rospy
+from scd_common.node_help import exit_if_help
 import tf2_ros
 from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import MarkerArray
@@ -128,6 +129,7 @@ def load_config() -> Phase1Config:
 
 
 def main():
+    exit_if_help("camera_calibration_3pt", "phase1_record_tool_points", __doc__)
     rospy.init_node("phase1_record_tool_points")
     try:
         config = load_config()

@@ -5,6 +5,7 @@ import threading
 
 import numpy as np
 import rospy
+from scd_common.node_help import exit_if_help
 import tf2_ros
 from geometry_msgs.msg import PointStamped
 from std_srvs.srv import Trigger, TriggerResponse
@@ -133,6 +134,7 @@ def load_config() -> Phase2Config:
 
 
 def main():
+    exit_if_help("camera_calibration_3pt", "phase2_click_camera_points", __doc__)
     rospy.init_node("phase2_click_camera_points")
     try:
         config = load_config()

@@ -2,6 +2,7 @@
 import os
 
 import rospy
+from scd_common.node_help import exit_if_help
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 
@@ -49,6 +50,7 @@ def to_transform(calibration: Calibration) -> TransformStamped:
 
 
 def main():
+    exit_if_help("camera_calibration_3pt", "publish_calibration", __doc__)
     rospy.init_node("publish_calibration")
     path = rospy.get_param("~calibration_file", "calibration.yaml")
     period_s = float(rospy.get_param("~reload_period_s", 1.0))

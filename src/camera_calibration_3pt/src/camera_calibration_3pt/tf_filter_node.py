@@ -5,6 +5,7 @@ bag with /tf and /tf_static remapped to ``tf_in`` / ``tf_static_in`` and let thi
 other transforms to /tf and /tf_static.
 """
 import rospy
+from scd_common.node_help import exit_if_help
 from tf2_msgs.msg import TFMessage
 
 
@@ -34,6 +35,7 @@ class TfFilterRelay:
 
 
 def main():
+    exit_if_help("camera_calibration_3pt", "tf_filter_relay", __doc__)
     rospy.init_node("tf_filter_relay")
     drop = rospy.get_param("~drop_child_frames", ["camera_link"])
     rospy.loginfo("tf_filter_relay: dropping transforms to %s", drop)

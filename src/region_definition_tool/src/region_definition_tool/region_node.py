@@ -10,6 +10,7 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
+from scd_common.node_help import exit_if_help
 from scd_common.boxes import Box
 from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
@@ -230,6 +231,7 @@ class RegionTool:
 
 
 def main():
+    exit_if_help("region_definition_tool", "region_tool", __doc__)
     rospy.init_node("region_tool")
     try:
         config = RegionToolConfig.from_params()

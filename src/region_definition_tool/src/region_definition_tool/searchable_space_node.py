@@ -6,6 +6,7 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
+from scd_common.node_help import exit_if_help
 from scd_common.boxes import Box, BoxError
 from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
@@ -138,6 +139,7 @@ class SearchableSpaceTool:
 
 
 def main():
+    exit_if_help("region_definition_tool", "searchable_space_tool", __doc__)
     rospy.init_node("searchable_space_tool")
     try:
         config = SearchableToolConfig.from_params()

@@ -5,10 +5,15 @@
 
 #include "detector_node.h"
 #include "spatial_change_detection/master_reconnect.h"
+#include "../common/node_help.h"
 
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "detector_node");
+  if (spatial_change_detection::printedHelp(argc, argv, "spatial_change_detection", "detector_node",
+                                            "Compares a target octree with a model octree or with free/occupied "
+                                            "regions and publishes the inconsistencies (~inconsistencies, ~markers)."))
+    return 0;
   try
   {
     spatial_change_detection::DetectorNode node(ros::NodeHandle(), ros::NodeHandle("~"));

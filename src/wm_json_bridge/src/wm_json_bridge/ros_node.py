@@ -6,6 +6,7 @@ With master_reconnect.py, the only modules of the package that import rospy or m
 import json
 
 import rospy
+from scd_common.node_help import exit_if_help
 from scd_msgs.msg import Inconsistency, InconsistencyArray
 from std_msgs.msg import String
 
@@ -92,6 +93,7 @@ class BridgeNode:
 
 
 def main():
+    exit_if_help("wm_json_bridge", "wm_json_bridge_node", __doc__)
     rospy.init_node("wm_json_bridge")
     try:
         node = BridgeNode()
