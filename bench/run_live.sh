@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Live pass latency (issue 11) -> bench/results/live.md: the demo's aisle pass after the changes
+# (box_b3 removed, an unmodelled box added; 207 frames at 10 Hz) played by rosbag at real rate into
+# build_octree.launch -> detect.launch (model: a pass before the changes) -> wm_bridge.launch.
+# Ground truth: bench/live/first_view.py. Settings (env): LIVE_PUBLISH_RATE_HZ (builder),
+# LIVE_DETECTOR_RATE_HZ, LIVE_BRIDGE_ARGS (extra wm_bridge.launch args), LIVE_OUT (work directory,
+# default /tmp/scd_live_bench; its bags are reused), LIVE_DEVEL (another devel space to source).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+# shellcheck source=scripts/ros_env.sh
+source scripts/ros_env.sh
+if [ -n "${LIVE_DEVEL:-}" ]; then set +u; source "$LIVE_DEVEL/setup.bash"; set -u; fi  # a private build
+out=${LIVE_OUT:-/tmp/scd_live_bench}
+publish_hz=${LIVE_PUBLISH_RATE_HZ:-0}
+detector_hz=${LIVE_DETECTOR_RATE_HZ:-10}
+extra_bridge=${LIVE_BRIDGE_ARGS:-}
+mkdir -p "$out"
+model=$root/config/world_model_example.json
+pass=(--trajectory aisle --frames 0 --decimate 3 --seed 2)
+if [ ! -e "$out/after.bag" ]; then
+  rosrun wm_json_bridge wm_to_scene "$model" -o "$out/before_scene.yaml"
+  rosrun wm_json_bridge wm_to_scene "$model" -o "$out/after_scene.yaml" --remove box_b3 --add-box box_new:BNA20:2.2,-0.32,0.35
+  rosrun scenario_sim make_scenario "$out/before_scene.yaml" --trajectory aisle --frames 40 --seed 1 --quiet --out "$out/before.bag"
+  rosrun scenario_sim make_scenario "$out/after_scene.yaml" "${pass[@]}" --quiet --out "$out/after.bag"
+  rosrun scd_core build_octree --bag "$out/before.bag" --out "$out/before.ot" --resolution 0.02
+  bench/live/first_view.py "$out/after_scene.yaml" "${pass[@]}" --object box_new --json "$out/view_added.json"
+  bench/live/first_view.py "$out/before_scene.yaml" "${pass[@]}" --object box_b3 --json "$out/view_removed.json"
+fi
+sed "s/^publish_rate_hz: .*/publish_rate_hz: $publish_hz/" config/builder.yaml >"$out/builder.yaml"
+sed "s/^max_rate_hz: .*/max_rate_hz: $detector_hz/" config/detector.yaml >"$out/detector.yaml"
+rm -f "$out"/journal.jsonl*
+port=$((20000 + RANDOM % 20000))
+export ROS_MASTER_URI=http://localhost:$port
+roscore -p "$port" >"$out/roscore.log" 2>&1 &
+pids=($!)
+trap 'for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true' EXIT
+sleep 3
+rosparam set /use_sim_time true  # before any node starts: every node then runs on the bag's clock
+# shellcheck disable=SC2086
+roslaunch launch/wm_bridge.launch model:="$model" journal:="$out/journal.jsonl" $extra_bridge >"$out/bridge.log" 2>&1 &
+pids+=($!)
+roslaunch launch/detect.launch model_file:="$out/before.ot" target_topic:=/octomap_full config:="$out/detector.yaml" >"$out/detector.log" 2>&1 &
+pids+=($!)
+sleep 5
+last_stamp=$(/usr/bin/python3 -c "import json; print(json.load(open('$out/view_added.json'))['frame_stamps_s'][-1])")
+bench/live/record_live.py --until-s "$(/usr/bin/python3 -c "print($last_stamp + 3.0)")" --out "$out/record.json" &
+recorder=$!
+roslaunch launch/build_octree.launch bag:="$out/after.bag" resolution:=0.02 config:="$out/builder.yaml" exit_at_end:=true >"$out/builder.log" 2>&1 &
+pids+=($!)
+wait "$recorder"
+bench/live/report.py --view-added "$out/view_added.json" --view-removed "$out/view_removed.json" \
+  --record "$out/record.json" --added-id box_new --added-center 2.2,-0.32,0.45 --removed-id box_b3 \
+  --rate-hz "$detector_hz" \
+  --settings "Builder publish_rate_hz $publish_hz (0: after every cloud), detector max_rate_hz $detector_hz, bridge defaults${extra_bridge:+ + $extra_bridge}, 2 cm, QVGA, bag at rate 1." \
+  --out bench/results/live.md
