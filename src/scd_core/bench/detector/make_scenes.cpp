@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <iostream>
 #include <random>
 #include <string>

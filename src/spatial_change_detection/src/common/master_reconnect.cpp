@@ -1,5 +1,6 @@
 #include "spatial_change_detection/master_reconnect.h"
 
+#include <cstdint>
 #include <vector>
 
 #include <ros/master.h>
