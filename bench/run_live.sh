@@ -3,8 +3,10 @@
 # (box_b3 removed, an unmodelled box added; 207 frames at 10 Hz) played by rosbag at real rate into
 # build_octree.launch -> detect.launch (model: a pass before the changes) -> wm_bridge.launch.
 # Ground truth: bench/live/first_view.py. Settings (env): LIVE_PUBLISH_RATE_HZ (builder),
-# LIVE_DETECTOR_RATE_HZ, LIVE_BRIDGE_ARGS (extra wm_bridge.launch args), LIVE_OUT (work directory,
-# default /tmp/scd_live_bench; its bags are reused), LIVE_DEVEL (another devel space to source).
+# LIVE_DETECTOR_RATE_HZ, LIVE_DETECTOR_PARAMS (YAML lines added to the detector's parameters, e.g.
+# "free_max_probability: 0.3"), LIVE_BRIDGE_ARGS (extra wm_bridge.launch args), LIVE_OUT (work
+# directory, default /tmp/scd_live_bench; its bags are reused), LIVE_RESULT (report, default
+# bench/results/live.md), LIVE_DEVEL (another devel space to source).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -29,6 +31,11 @@ if [ ! -e "$out/after.bag" ]; then
 fi
 sed "s/^publish_rate_hz: .*/publish_rate_hz: $publish_hz/" config/builder.yaml >"$out/builder.yaml"
 sed "s/^max_rate_hz: .*/max_rate_hz: $detector_hz/" config/detector.yaml >"$out/detector.yaml"
+extra_detector=${LIVE_DETECTOR_PARAMS:-}
+if [ -n "$extra_detector" ]; then
+  # A later key wins when rosparam reads the file: each line overrides the default above it.
+  printf '%s\n' "$extra_detector" >>"$out/detector.yaml"
+fi
 rm -f "$out"/journal.jsonl*
 port=$((20000 + RANDOM % 20000))
 export ROS_MASTER_URI=http://localhost:$port
@@ -52,5 +59,5 @@ wait "$recorder"
 bench/live/report.py --view-added "$out/view_added.json" --view-removed "$out/view_removed.json" \
   --record "$out/record.json" --added-id box_new --added-center 2.2,-0.32,0.45 --removed-id box_b3 \
   --rate-hz "$detector_hz" \
-  --settings "Builder publish_rate_hz $publish_hz (0: after every cloud), detector max_rate_hz $detector_hz, bridge defaults${extra_bridge:+ + $extra_bridge}, 2 cm, QVGA, bag at rate 1." \
-  --out bench/results/live.md
+  --settings "Builder publish_rate_hz $publish_hz (0: after every cloud), detector max_rate_hz $detector_hz${extra_detector:+ + $extra_detector}, bridge defaults${extra_bridge:+ + $extra_bridge}, 2 cm, QVGA, bag at rate 1." \
+  --out "${LIVE_RESULT:-bench/results/live.md}"
