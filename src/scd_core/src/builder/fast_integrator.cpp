@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 #include <unordered_set>
+#include <utility>
 
 #include "morton_update.h"
 #include "ray_caster.h"
@@ -40,6 +41,33 @@ void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeK
 }
 }  // namespace
 
+/** Leaves new elements uninitialised: the casting loop sizes its output ahead and writes it itself. */
+template <class T>
+struct UninitialisedAllocator : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using IndexList = std::vector<std::int64_t, UninitialisedAllocator<std::int64_t>>;
+
 /**
  * One thread's list, alone on its cache line(s): threads push to their lists at the same time, and
  * list headers side by side would bounce one cache line between the cores on every push.
@@ -63,7 +91,7 @@ struct ScanBuffers
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
   std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
-  std::vector<PerThread<std::vector<std::int64_t>>> free;   // per thread: mark indices of newly free voxels
+  std::vector<PerThread<IndexList>> free;     // per thread: mark indices of newly free voxels
   std::vector<PerThread<std::vector<std::uint64_t>>> parts;  // per thread: sorted update codes
   std::vector<std::uint64_t> codes, merged, scratch;
 
@@ -157,31 +185,59 @@ struct Scan
   }
 
   /**
-   * Casts rays[first, last); appends the mark indices of newly free voxels to *free_indices.
-   * Kept out of line so castAll's chunk loop does not change how the traversal compiles (its
-   * instruction count per scan, checked with callgrind, is the same as before the chunking).
+   * Casts rays[first, last); appends the mark indices of newly free voxels to *free_indices (with
+   * a crop box, also the odd voxel just outside it at a face tie: sortedCodes drops those).
+   * Each voxel is written to the output and the output advanced only if the voxel is new: the
+   * branch on "new" was mispredicted often enough to cost a third of the casting time.
    */
   template <class Marks>
   __attribute__((noinline)) void cast(Marks& marks, std::size_t first, std::size_t last,
-                                      std::vector<std::int64_t>* free_indices) const
+                                      IndexList* free_indices) const
   {
     GridStrides grid;
     marks.strides(grid.strides);
     grid.origin_index = marks.index(key_origin);
+    std::uint8_t scratch = 0;
+    auto marker = marks.freeMarker(&scratch);
+    // The output in locals, not behind the vector (see VoxelMarkGrid::FreeMarker).
+    std::size_t used = free_indices->size();
+    free_indices->resize(std::max(free_indices->capacity(), used + 4096));
+    std::int64_t* out = free_indices->data() + used;
+    std::int64_t* out_end = free_indices->data() + free_indices->size();
     const auto visit = [&](std::int64_t i) {
-      if (marks.markFree(i))
-        free_indices->push_back(i);
+      *out = i;
+      out += marker.markFree(i);
     };
     const std::vector<Ray>& rays = buf.rays;
     for (std::size_t r = first; r < last; ++r)
     {
       const Ray& ray = rays[r];
-      grid.end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
-      if (crop_enabled)
-        castRay<true>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
-      else
-        castRay<false>(tree, origin, key_origin, ray.end, ray.key_end, crop, grid, visit);
+      RayWalk w;
+      const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
+      const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, grid, &w);
+      if (start == kNoVoxel)
+        continue;
+      // Room for every voxel the ray can cross: one per key step on each axis (and one more per
+      // axis at a floating-point tie), plus the first.
+      std::size_t room = 8;
+      for (unsigned a = 0; a < 3; ++a)
+        room += std::size_t(std::abs(int(ray.key_end[a]) - int(key_origin[a])));
+      if (std::size_t(out_end - out) < room)
+      {
+        used = std::size_t(out - free_indices->data());
+        free_indices->resize(std::max(2 * free_indices->size(), used + room));
+        out = free_indices->data() + used;
+        out_end = free_indices->data() + free_indices->size();
+      }
+      visit(w.index);
+      if (start != kMoreVoxels)
+        continue;
+      RayWalk walk = w;  // w's address went to beginRay: a copy stays in registers
+      while (stepWalk(walk, visit))
+      {
+      }
     }
+    free_indices->resize(std::size_t(out - free_indices->data()));
   }
 };
 
@@ -220,14 +276,16 @@ void castAll(const Scan& scan, Marks& marks, int n)
 
 /** Turns one thread's free voxels (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
 template <class Marks>
-void sortedCodes(const std::vector<std::int64_t>& free_indices, const std::vector<octomap::OcTreeKey>* occupied,
-                 Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
+void sortedCodes(const IndexList& free_indices, const std::vector<octomap::OcTreeKey>* occupied,
+                 const KeyBox* crop, Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
 {
   codes->clear();
   codes->reserve(free_indices.size() + (occupied ? occupied->size() : 0));
   for (std::int64_t i : free_indices)
   {
-    codes->push_back(updateCode(marks.keyOf(i), false));
+    const octomap::OcTreeKey k = marks.keyOf(i);
+    if (!crop || crop->contains(k))
+      codes->push_back(updateCode(k, false));
     marks.clear(i);
   }
   if (occupied)
@@ -245,15 +303,16 @@ void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* sta
   buf.parts.resize(n);
   std::vector<std::thread> threads;
   std::vector<PerThread<std::vector<std::uint64_t>>> scratch(n > 1 ? n - 1 : 0);
+  const KeyBox* crop = scan.crop_enabled ? &scan.crop : nullptr;
   for (std::size_t t = 1; t < n; ++t)
   {
     if (parallel)
       threads.emplace_back(
-          [&, t] { sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &scratch[t - 1].list); });
+          [&, t] { sortedCodes(buf.free[t].list, nullptr, crop, marks, &buf.parts[t].list, &scratch[t - 1].list); });
     else
-      sortedCodes(buf.free[t].list, nullptr, marks, &buf.parts[t].list, &buf.scratch);
+      sortedCodes(buf.free[t].list, nullptr, crop, marks, &buf.parts[t].list, &buf.scratch);
   }
-  sortedCodes(buf.free[0].list, &buf.occupied, marks, &buf.parts[0].list, &buf.scratch);
+  sortedCodes(buf.free[0].list, &buf.occupied, crop, marks, &buf.parts[0].list, &buf.scratch);
   for (std::thread& t : threads)
     t.join();
   for (auto i : buf.touched)

@@ -71,12 +71,6 @@ inline bool clipToBox(const KeyBox& box, const octomap::point3d& origin, const o
   return lo <= hi;
 }
 
-/** Index of the smallest of three (liboctomap's tie order). */
-inline unsigned argMin(const double t[3])
-{
-  return t[0] < t[1] ? (t[0] < t[2] ? 0 : 2) : (t[1] < t[2] ? 1 : 2);
-}
-
 /**
  * Where the grid of marks lives: voxel (x, y, z) has index x*strides[0] + y*strides[1] +
  * z*strides[2] relative to the origin's index. Lets the traversal step an index, not a key.
@@ -85,143 +79,139 @@ struct GridStrides
 {
   std::int64_t strides[3];
   std::int64_t origin_index;
-  std::int64_t end_index;  // of the ray's end voxel (the traversal stops there)
+};
+
+/** One ray's traversal state between steps: index only, no key (the marks give the key back). */
+struct RayWalk
+{
+  double t[3];              // exit distance of the current voxel per axis
+  double d[3];              // distance between voxel borders per axis
+  std::int64_t s[3];        // index step per axis
+  std::int64_t index;       // current voxel
+  std::int64_t end_index;   // the ray's end voxel (the traversal stops there); -1: outside the grid
+  double length;            // liboctomap's stop: the next voxel ends beyond the end point
+  double exit;              // the next voxel starts outside the box (== length when uncropped)
 };
 
 /**
- * The steps of castRay without a box: index only (no key, no per-step box test), the three
- * t_max in registers. Same comparisons in the same order as liboctomap's loop, so the same voxels.
- * @param t_max on entry the current voxel's exit distances; its smallest is <= length
+ * Starts the traversal OcTree::computeRayKeys(origin, end) does (the origin's voxel and every
+ * voxel the segment crosses, without the end voxel), skipping the part before the box in O(1)
+ * (same voxels up to floating-point ties at voxel corners). w->index is the first voxel. Voxels
+ * are not tested against the box here: ties at its faces can give a voxel just outside, which the
+ * caller drops when it turns indices back into keys.
+ * @return kNoVoxel, kFirstVoxelOnly, or kMoreVoxels (then *w is ready for stepWalk)
  */
-template <class Visit>
-inline void traverseUncropped(const double t_max[3], const double t_delta[3], const std::int64_t index_step[3],
-                              std::int64_t index, std::int64_t end_index, double length, Visit& visit)
+enum RayStart
 {
-  double tx = t_max[0], ty = t_max[1], tz = t_max[2];
-  const double dx = t_delta[0], dy = t_delta[1], dz = t_delta[2];
-  const std::int64_t sx = index_step[0], sy = index_step[1], sz = index_step[2];
-  while (true)
-  {
-    // argMin's tie order: x only if strictly smallest, then y, else z.
-    if (tx < ty)
-    {
-      if (tx < tz)
-      {
-        index += sx;
-        tx += dx;
-      }
-      else
-      {
-        index += sz;
-        tz += dz;
-      }
-    }
-    else if (ty < tz)
-    {
-      index += sy;
-      ty += dy;
-    }
-    else
-    {
-      index += sz;
-      tz += dz;
-    }
-    if (index == end_index)
-      return;
-    if (std::min(std::min(tx, ty), tz) > length)
-      return;  // liboctomap's test: the new voxel ends beyond the end point
-    visit(index);
-  }
-}
-
-/**
- * Calls visit(index) for each voxel OcTree::computeRayKeys(origin, end) would return that
- * lies in box: the origin's voxel and every voxel the segment crosses, without the end voxel. The
- * part of the ray before the box is skipped in O(1) (same voxels up to floating-point ties at
- * voxel corners); traversal stops when the ray leaves the box. kCheckBox = false skips the
- * per-voxel box test when the box is the whole key space.
- */
-template <bool kCheckBox, class Visit>
-inline void castRay(const octomap::OcTree& tree, const octomap::point3d& origin, const octomap::OcTreeKey& key_origin,
-                    const octomap::point3d& end, const octomap::OcTreeKey& key_end, const KeyBox& box,
-                    const GridStrides& grid, Visit&& visit)
+  kNoVoxel = 0,
+  kFirstVoxelOnly = 1,
+  kMoreVoxels = 2,
+};
+inline RayStart beginRay(const octomap::OcTree& tree, const octomap::point3d& origin,
+                         const octomap::OcTreeKey& key_origin, const octomap::point3d& end,
+                         const octomap::OcTreeKey& key_end, std::int64_t end_index, const KeyBox& box,
+                         const GridStrides& grid, RayWalk* w)
 {
   if (key_origin == key_end)
-    return;
+    return kNoVoxel;
   octomap::point3d direction = end - origin;
   const float length = float(direction.norm());
   direction /= length;
   double t_enter = 0., t_exit = 0.;
   if (!clipToBox(box, origin, direction, length, &t_enter, &t_exit))
-    return;
+    return kNoVoxel;
 
   const double resolution = tree.getResolution();
   int step[3];
-  std::int64_t index_step[3];
-  double t_max[3], t_delta[3];
   octomap::OcTreeKey key = key_origin;
   std::int64_t index = grid.origin_index;
   for (unsigned i = 0; i < 3; ++i)
   {
     step[i] = direction(i) > 0.f ? 1 : (direction(i) < 0.f ? -1 : 0);
-    index_step[i] = step[i] * grid.strides[i];
+    w->s[i] = step[i] * grid.strides[i];
     if (step[i] != 0)
     {
       // Same arithmetic as liboctomap so the same voxels come out.
       double border = tree.keyToCoord(key[i]);
       border += float(step[i] * resolution * 0.5);
-      t_max[i] = (border - origin(i)) / direction(i);
-      t_delta[i] = resolution / std::fabs(direction(i));
+      w->t[i] = (border - origin(i)) / direction(i);
+      w->d[i] = resolution / std::fabs(direction(i));
     }
     else
     {
-      t_max[i] = std::numeric_limits<double>::max();
-      t_delta[i] = std::numeric_limits<double>::max();
+      w->t[i] = std::numeric_limits<double>::max();
+      w->d[i] = std::numeric_limits<double>::max();
     }
   }
 
   bool jumped = false;
   for (unsigned i = 0; i < 3; ++i)
   {
-    if (step[i] != 0 && t_max[i] < t_enter)
+    if (step[i] != 0 && w->t[i] < t_enter)
     {
       // Number of voxel borders on this axis the ray crosses before entering the box.
-      const double n = std::floor((t_enter - t_max[i]) / t_delta[i]) + 1.;
+      const double n = std::floor((t_enter - w->t[i]) / w->d[i]) + 1.;
       key[i] = octomap::key_type(int(key[i]) + step[i] * int(n));
-      index += index_step[i] * std::int64_t(n);
-      t_max[i] += n * t_delta[i];
+      index += w->s[i] * std::int64_t(n);
+      w->t[i] += n * w->d[i];
       jumped = true;
     }
   }
-  if (jumped && (key == key_end || std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length))
-    return;
-  if (!kCheckBox || box.contains(key))
-    visit(index);
+  const double t_min = std::min(std::min(w->t[0], w->t[1]), w->t[2]);
+  if (jumped && (key == key_end || t_min > length))
+    return kNoVoxel;
+  w->index = index;
+  w->end_index = end_index;
+  w->length = length;
+  w->exit = t_exit;
+  // Else the next voxel starts outside the box (or after the end point).
+  return t_min <= t_exit ? kMoreVoxels : kFirstVoxelOnly;
+}
 
-  // dim: the axis of the current voxel's exit; carried over so each step computes it once.
-  unsigned dim = argMin(t_max);
-  if (!kCheckBox)
+/**
+ * One step of liboctomap's loop, without branches on the step axis (they were mispredicted on
+ * ~0.4 of the steps): the same comparisons in the same tie order (x only if strictly smallest,
+ * then y, else z), so the same voxels. Calls visit(index) for the new voxel if it is on the ray.
+ * @return false when the walk is over
+ */
+template <class Visit>
+inline bool stepWalk(RayWalk& w, Visit& visit)
+{
+  double& tx = w.t[0];
+  double& ty = w.t[1];
+  double& tz = w.t[2];
+  if (tx < ty)
   {
-    // Uncropped, t_exit == length, so after this first test the loop only needs liboctomap's own.
-    if (t_max[dim] <= t_exit)
-      traverseUncropped(t_max, t_delta, index_step, index, grid.end_index, length, visit);
-    return;
+    if (tx < tz)
+    {
+      w.index += w.s[0];
+      tx += w.d[0];
+    }
+    else
+    {
+      w.index += w.s[2];
+      tz += w.d[2];
+    }
   }
-  while (true)
+  else if (ty < tz)
   {
-    if (t_max[dim] > t_exit)
-      return;  // the next voxel starts outside the box (or after the end point)
-    key[dim] = octomap::key_type(int(key[dim]) + step[dim]);
-    index += index_step[dim];
-    t_max[dim] += t_delta[dim];
-    if (index == grid.end_index)
-      return;
-    dim = argMin(t_max);
-    if (t_max[dim] > length)
-      return;  // liboctomap's test: the new voxel ends beyond the end point
-    if (box.contains(key))
-      visit(index);
+    w.index += w.s[1];
+    ty += w.d[1];
   }
+  else
+  {
+    w.index += w.s[2];
+    tz += w.d[2];
+  }
+  const double t_min = std::min(std::min(tx, ty), tz);
+  if (__builtin_expect((w.index == w.end_index) | (t_min > w.exit), 0))
+  {
+    if (w.index != w.end_index && t_min <= w.length)
+      visit(w.index);  // the last voxel inside the box
+    return false;
+  }
+  visit(w.index);
+  return true;
 }
 
 }  // namespace builder

@@ -132,6 +132,27 @@ public:
   }
   void clear(std::int64_t i) { __atomic_store_n(&cells_[i], std::uint8_t(0), __ATOMIC_RELAXED); }
 
+  /**
+   * markFree for the casting loop, without a branch: the store goes to a scratch byte when the
+   * voxel is not new (a store to every crossed voxel would make the threads' cores fight over the
+   * cache lines near the sensor, which every ray crosses). Holds a copy of the cell pointer, as
+   * byte stores may alias any member and a loop calling the member would reload cells_ each time.
+   */
+  struct FreeMarker
+  {
+    std::uint8_t* cells;
+    std::uint8_t* scratch;  // the caller's, one per thread
+    bool markFree(std::int64_t i) const
+    {
+      const std::uint8_t before = __atomic_load_n(&cells[i], __ATOMIC_RELAXED);
+      const bool is_new = (before & (kMarkFree | kMarkOccupied)) == 0;
+      std::uint8_t* target = is_new ? &cells[i] : scratch;
+      __atomic_store_n(target, std::uint8_t(before | kMarkFree), __ATOMIC_RELAXED);
+      return is_new;
+    }
+  };
+  FreeMarker freeMarker(std::uint8_t* scratch) const { return { cells_, scratch }; }
+
 private:
   std::uint8_t* cells_ = nullptr;  // calloc'ed; accessed with relaxed atomics while casting
   std::size_t capacity_ = 0;
@@ -169,6 +190,7 @@ public:
     return true;
   }
   void clear(std::int64_t i) { marks_.erase(i); }
+  VoxelMarkMap& freeMarker(std::uint8_t*) { return *this; }
   octomap::OcTreeKey keyOf(std::int64_t i) const { return unpackKey(std::uint64_t(i)); }
 
 private:
