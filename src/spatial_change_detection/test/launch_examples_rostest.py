@@ -75,6 +75,10 @@ def write_inputs(directory):
             for lo, hi in boxes:
                 octree_files.voxels_in_box(0.05, lo, hi, True, voxels)
             octree_files.write_tree(os.path.join(directory, name + ext), 0.05, voxels)
+    # The README's examples on `make demo`'s output name demo_output/before.ot and after.ot.
+    os.makedirs(os.path.join(directory, "demo_output"))
+    for name in ("before.ot", "after.ot"):
+        shutil.copy(os.path.join(directory, name), os.path.join(directory, "demo_output", name))
     shutil.copy(os.path.join(WS, "config", "regions_example.yaml"), os.path.join(directory, "regions.yaml"))
     os.symlink(os.path.join(WS, "config"), os.path.join(directory, "config"))
     os.symlink(os.path.join(WS, "launch"), os.path.join(directory, "launch"))
