@@ -31,6 +31,24 @@ bool finite(const octomap::point3d& p)
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
 
+/**
+ * OcTree::coordToKeyChecked (max depth) inline, with its arithmetic, so the same keys: the library
+ * call per axis and point was most of the time spent preparing. Also false for NaN and inf.
+ * @param factor  1 / resolution, computed as liboctomap does
+ */
+inline bool pointKey(double factor, const octomap::point3d& p, octomap::OcTreeKey* k)
+{
+  constexpr double kHalfRange = 32768.;  // tree_max_val at depth 16
+  bool inside = true;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    const double scaled = std::floor(factor * double(p(i)));
+    inside = inside && scaled >= -kHalfRange && scaled < kHalfRange;
+    (*k)[i] = octomap::key_type(inside ? int(scaled) + int(kHalfRange) : 0);
+  }
+  return inside;
+}
+
 void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeKey& k)
 {
   for (unsigned i = 0; i < 3; ++i)
@@ -233,6 +251,12 @@ struct Scan
       if (start != kMoreVoxels)
         continue;
       RayWalk walk = w;  // w's address went to beginRay: a copy stays in registers
+      if (!crop_enabled)  // a jump to the box would start the walk elsewhere
+        for (std::int64_t n = safeSteps(key_origin, ray.key_end); n > 0; --n)
+        {
+          stepOnly(walk);
+          visit(walk.index);
+        }
       while (stepWalk(walk, visit))
       {
       }
@@ -413,10 +437,11 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
   octomap::OcTreeKey lo = scan.key_origin, hi = scan.key_origin;
   scan.buf.near_keys.reserve(points_world.size());
+  const double factor = 1. / tree.getResolution();
   for (const octomap::point3d& p : points_world)
   {
     octomap::OcTreeKey k;
-    if (!finite(p) || !tree.coordToKeyChecked(p, k))
+    if (!pointKey(factor, p, &k))
     {
       ++stats.skipped_points;
       continue;

@@ -10,7 +10,7 @@ namespace builder
 namespace
 {
 // Spreads the 8 bits of a byte to bits 0, 3, 6, ... 21.
-std::array<std::uint32_t, 256> makeSpreadTable()
+constexpr std::array<std::uint32_t, 256> makeSpreadTable()
 {
   std::array<std::uint32_t, 256> t{};
   for (unsigned v = 0; v < 256; ++v)
@@ -19,15 +19,15 @@ std::array<std::uint32_t, 256> makeSpreadTable()
         t[v] |= 1u << (3 * b);
   return t;
 }
-const std::array<std::uint32_t, 256> kSpread = makeSpreadTable();
-
-std::uint64_t spread16(std::uint16_t v)
-{
-  return std::uint64_t(kSpread[v & 0xff]) | (std::uint64_t(kSpread[v >> 8]) << 24);
-}
 
 constexpr unsigned kTreeDepth = 16;
+}  // namespace
 
+// Constant-initialised (no static initialisation order to worry about).
+constexpr std::array<std::uint32_t, 256> kMortonSpread = makeSpreadTable();
+
+namespace
+{
 class BatchDescent
 {
 public:
@@ -110,12 +110,6 @@ private:
   const float hit_, miss_, clamp_min_, clamp_max_, occupied_;
 };
 }  // namespace
-
-std::uint64_t updateCode(const octomap::OcTreeKey& key, bool occupied)
-{
-  const std::uint64_t morton = spread16(key[0]) | (spread16(key[1]) << 1) | (spread16(key[2]) << 2);
-  return (morton << 1) | (occupied ? 1u : 0u);
-}
 
 octomap::OcTreeKey keyOfCode(std::uint64_t code)
 {

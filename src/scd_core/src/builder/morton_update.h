@@ -6,6 +6,7 @@
 #ifndef SCD_CORE_BUILDER_MORTON_UPDATE_H
 #define SCD_CORE_BUILDER_MORTON_UPDATE_H
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,11 +18,21 @@ namespace spatial_change_detection
 {
 namespace builder
 {
+/** Bit b of a byte moved to bit 3*b (Morton spreading, one byte at a time). */
+extern const std::array<std::uint32_t, 256> kMortonSpread;
+
 /**
  * An update code: the key's Morton code (bit 3*l + a = bit l of key axis a, a = x,y,z, the order of
- * OctoMap's child index) shifted left by one, plus 1 for a hit, 0 for a miss.
+ * OctoMap's child index) shifted left by one, plus 1 for a hit, 0 for a miss. Inline: it runs
+ * once per updated voxel.
  */
-std::uint64_t updateCode(const octomap::OcTreeKey& key, bool occupied);
+inline std::uint64_t updateCode(const octomap::OcTreeKey& key, bool occupied)
+{
+  std::uint64_t morton = 0;
+  for (unsigned a = 0; a < 3; ++a)
+    morton |= (std::uint64_t(kMortonSpread[key[a] & 0xff]) | (std::uint64_t(kMortonSpread[key[a] >> 8]) << 24)) << a;
+  return (morton << 1) | (occupied ? 1u : 0u);
+}
 
 /** Inverse of updateCode's key part. */
 octomap::OcTreeKey keyOfCode(std::uint64_t code);

@@ -174,6 +174,53 @@ inline RayStart beginRay(const octomap::OcTree& tree, const octomap::point3d& or
  * then y, else z), so the same voxels. Calls visit(index) for the new voxel if it is on the ray.
  * @return false when the walk is over
  */
+/** The step of stepWalk, without its end tests. */
+inline void stepOnly(RayWalk& w)
+{
+  double& tx = w.t[0];
+  double& ty = w.t[1];
+  double& tz = w.t[2];
+  if (tx < ty)
+  {
+    if (tx < tz)
+    {
+      w.index += w.s[0];
+      tx += w.d[0];
+    }
+    else
+    {
+      w.index += w.s[2];
+      tz += w.d[2];
+    }
+  }
+  else if (ty < tz)
+  {
+    w.index += w.s[1];
+    ty += w.d[1];
+  }
+  else
+  {
+    w.index += w.s[2];
+    tz += w.d[2];
+  }
+}
+
+/**
+ * How many steps of an uncropped walk surely end neither test of stepWalk, so they can skip them.
+ * Each step moves one key axis by one towards the end voxel, so reaching it takes sum |delta|
+ * steps. The other end, "the new voxel ends beyond the end point", means the end point lies in
+ * that voxel (up to rounding far below a voxel), and the end voxel holds it too: the two are at
+ * most one voxel apart on each axis, which takes at least sum |delta| - 3 steps. The margin is
+ * wider still.
+ */
+inline std::int64_t safeSteps(const octomap::OcTreeKey& from, const octomap::OcTreeKey& to)
+{
+  std::int64_t n = 0;
+  for (unsigned a = 0; a < 3; ++a)
+    n += std::abs(int(to[a]) - int(from[a]));
+  return n - 8;
+}
+
 template <class Visit>
 inline bool stepWalk(RayWalk& w, Visit& visit)
 {
