@@ -29,6 +29,7 @@ occupied_min_probability: 0.6  # [dyn] occupied leaves are evidence only if prob
 registration_max_shift_m: 0.0  # [dyn] octree mode: register the target onto the model (ICP) before comparing; estimates
                              #       moving the compared space more than this [m] are rejected; 0 = off (default, SPEC)
 algorithm: fast              # [dyn] "fast" (near-linear) or "thesis" (the dissertation's nested loops; same results, slow)
+num_threads: 2               # [dyn] threads of the fast comparison walk (the same result for any number)
 
 # --- Searchable space ---------------------------------------------------------------------------
 searchable_file: ""          # searchable YAML {frame_id, min, max} loaded at start (sets the box below); "" = none

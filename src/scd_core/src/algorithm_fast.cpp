@@ -6,8 +6,10 @@
 // smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "scd_core/algorithm.h"
@@ -209,6 +211,56 @@ void visitBoth(const octomap::OcTree& target, const octomap::OcTree& model, cons
   }
 }
 
+/// A pair of inner nodes (target, model) on one cube, below which visitBoth runs on its own.
+struct BothTask
+{
+  const octomap::OcTreeNode* a;
+  const octomap::OcTreeNode* b;
+  Cell cell;
+};
+
+/// The joint walk cut into at least `wanted` tasks where the trees allow it: pairs are expanded
+/// level by level (the maps of a site sit in a few octants, so a fixed cut depth would leave one
+/// task), down to depth 12 at most. What visitBoth would do on the way (a leaf, a clip boundary)
+/// is done here, in these walks.
+std::vector<BothTask> splitBoth(const octomap::OcTree& target, const octomap::OcTree& model, const Cell& root,
+                                std::size_t wanted, JointWalk* exceeding, JointWalk* missing)
+{
+  constexpr int kMaxSplitDepth = 12;
+  std::vector<BothTask> tasks{ { target.getRoot(), model.getRoot(), root } };
+  bool expanded = true;
+  while (expanded && tasks.size() < wanted)
+  {
+    expanded = false;
+    std::vector<BothTask> next;
+    for (const BothTask& task : tasks)
+    {
+      const octomap::OcTreeNode *a = task.a, *b = task.b;
+      const Cell& cell = task.cell;
+      if (!exceeding->inClip(cell) || !missing->inClip(cell) || !target.nodeHasChildren(a) ||
+          !model.nodeHasChildren(b))
+      {
+        exceeding->visit(a, b, cell.depth, cell);
+        missing->visit(b, a, cell.depth, cell);
+        continue;
+      }
+      if (cell.depth >= kMaxSplitDepth)
+      {
+        next.push_back(task);
+        continue;
+      }
+      for (unsigned pos = 0; pos < 8; ++pos)
+      {
+        if (target.nodeChildExists(a, pos) && model.nodeChildExists(b, pos))
+          next.push_back({ target.getNodeChild(a, pos), model.getNodeChild(b, pos), cell.child(static_cast<int>(pos)) });
+      }
+      expanded = true;
+    }
+    tasks.swap(next);
+  }
+  return tasks;
+}
+
 /// Inclusive ranges of finest-voxel keys per axis.
 struct KeyRange
 {
@@ -309,6 +361,8 @@ bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_vox
 class FastAlgorithm : public DetectionAlgorithm
 {
 public:
+  explicit FastAlgorithm(int num_threads) : num_threads_(std::max(1, num_threads)) {}
+
   Algorithm kind() const override { return Algorithm::Fast; }
 
   std::vector<OverlapCount> countOverlaps(const std::vector<Cell>& queries, const octomap::OcTree& other,
@@ -333,14 +387,41 @@ public:
   {
     JointWalk exceeding_walk(target, model, clip, rule, exceeding_ratio);
     JointWalk missing_walk(model, target, clip, rule, missing_ratio);
-    if (target.getRoot() && model.getRoot())
+    if (!(target.getRoot() && model.getRoot()))
+      return;
+    Cell root;
+    root.depth = 0;
+    if (num_threads_ == 1)
     {
-      Cell root;
-      root.depth = 0;
       visitBoth(target, model, target.getRoot(), model.getRoot(), root, &exceeding_walk, &missing_walk);
+      *exceeding = exceeding_walk.take();
+      *missing = missing_walk.take();
+      return;
     }
-    *exceeding = exceeding_walk.take();
-    *missing = missing_walk.take();
+    // Several tasks per thread, so one big subtree (a rack row, a wall) does not leave the others idle.
+    const std::vector<BothTask> tasks =
+        splitBoth(target, model, root, 16 * static_cast<std::size_t>(num_threads_), &exceeding_walk, &missing_walk);
+    std::vector<JointWalk> exceeding_walks, missing_walks;
+    exceeding_walks.reserve(num_threads_);
+    missing_walks.reserve(num_threads_);
+    for (int i = 0; i < num_threads_; ++i)
+    {
+      exceeding_walks.emplace_back(target, model, clip, rule, exceeding_ratio);
+      missing_walks.emplace_back(model, target, clip, rule, missing_ratio);
+    }
+    std::atomic<std::size_t> next{ 0 };
+    auto work = [&](int t) {
+      for (std::size_t i = next++; i < tasks.size(); i = next++)
+        visitBoth(target, model, tasks[i].a, tasks[i].b, tasks[i].cell, &exceeding_walks[t], &missing_walks[t]);
+    };
+    std::vector<std::thread> threads;
+    for (int t = 1; t < num_threads_; ++t)
+      threads.emplace_back(work, t);
+    work(0);
+    for (std::thread& thread : threads)
+      thread.join();
+    *exceeding = gather(&exceeding_walk, &exceeding_walks);
+    *missing = gather(&missing_walk, &missing_walks);
   }
 
   std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
@@ -371,17 +452,33 @@ public:
   {
     return connectedComponents(cells);
   }
+
+private:
+  /// Every walk's cells in one sorted list: the same list one walk over the whole tree finds.
+  static std::vector<Cell> gather(JointWalk* first, std::vector<JointWalk>* rest)
+  {
+    std::vector<Cell> all = first->take();
+    for (JointWalk& walk : *rest)
+    {
+      std::vector<Cell> part = walk.take();
+      all.insert(all.end(), part.begin(), part.end());
+    }
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+
+  int num_threads_;
 };
 }  // namespace
 
-std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm()
+std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm(int num_threads)
 {
-  return std::make_unique<FastAlgorithm>();
+  return std::make_unique<FastAlgorithm>(num_threads);
 }
 
-std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm)
+std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm, int num_threads)
 {
-  return algorithm == Algorithm::Thesis ? makeThesisAlgorithm() : makeFastAlgorithm();
+  return algorithm == Algorithm::Thesis ? makeThesisAlgorithm() : makeFastAlgorithm(num_threads);
 }
 
 }  // namespace spatial_change_detection

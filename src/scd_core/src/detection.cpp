@@ -174,7 +174,7 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
     result.error = checkResolutions(model, target);
   if (!result.ok())
     return result;
-  const auto algorithm = makeAlgorithm(config.algorithm);
+  const auto algorithm = makeAlgorithm(config.algorithm, config.num_threads);
   const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
   // Registration is a shared pre-step: both algorithms compare the same (resampled) target.
   std::unique_ptr<octomap::OcTree> aligned;
@@ -235,7 +235,7 @@ DetectionResult detectRegionChanges(const std::vector<Region>& regions, const oc
     result.error = validateRegion(regions[i]);
   if (!result.ok())
     return result;
-  const auto algorithm = makeAlgorithm(config.algorithm);
+  const auto algorithm = makeAlgorithm(config.algorithm, config.num_threads);
   // Each region is cut to the searchable box; a region wholly outside it is not checked. Its
   // inside is then shrunk by the tolerance: what lies that close to the region's boundary may be
   // a neighbour shifted by the calibration error (a region thinner than 2 tolerances is skipped).

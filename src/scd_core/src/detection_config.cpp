@@ -57,6 +57,8 @@ std::string DetectionConfig::validate() const
     return "min_extent_m must be finite and >= 0, got " + std::to_string(min_extent_m);
   if (!std::isfinite(min_width_m) || min_width_m < 0.0)
     return "min_width_m must be finite and >= 0, got " + std::to_string(min_width_m);
+  if (num_threads < 1)
+    return "num_threads must be >= 1, got " + std::to_string(num_threads);
   if (min_cells < 0)
     return "min_cells must be >= 0, got " + std::to_string(min_cells);
   if (!std::isfinite(tolerance_m) || tolerance_m < 0.0)
@@ -80,8 +82,10 @@ bool DetectionConfig::profile(const std::string& name, DetectionConfig* config)
   if (name != "robot" && name != "fixed-camera")
     return false;
   const Algorithm algorithm = config->algorithm;
+  const int num_threads = config->num_threads;
   *config = DetectionConfig();
-  config->algorithm = algorithm;
+  config->algorithm = algorithm;  // how to compute, not what: kept
+  config->num_threads = num_threads;
   if (name == "fixed-camera")
     config->tolerance_m = 0.0;  // nothing moved but the objects: every shifted surface is real
   return true;

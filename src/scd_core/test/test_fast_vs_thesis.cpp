@@ -146,6 +146,25 @@ TEST_P(FastVsThesis, OctreeModeGivesIdenticalClustersOnRandomTrees)
   EXPECT_GT(total_clusters, 60u);  // the trees really differ: the comparison is not vacuous
 }
 
+TEST_P(FastVsThesis, OctreeModeGivesIdenticalClustersOnAnyNumberOfThreads)
+{
+  const bool extensions = GetParam();
+  for (unsigned seed = 200; seed < 230; ++seed)
+  {
+    const auto model = randomTree(seed, 1, extensions), target = randomTree(seed, 2, extensions);
+    std::mt19937 rng(seed);
+    scd::DetectionConfig config = randomConfig(&rng, extensions);
+    config.algorithm = scd::Algorithm::Fast;
+    config.num_threads = 1;
+    const auto one = scd::detectOctreeChanges(*model, *target, config);
+    for (int threads : { 2, 3, 8 })
+    {
+      config.num_threads = threads;
+      expectSameClusters(scd::detectOctreeChanges(*model, *target, config), one, seed);
+    }
+  }
+}
+
 TEST_P(FastVsThesis, RegionsModeGivesIdenticalClustersOnRandomTrees)
 {
   const bool extensions = GetParam();

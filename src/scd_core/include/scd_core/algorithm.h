@@ -81,9 +81,10 @@ public:
   virtual std::vector<std::vector<std::size_t>> cluster(const std::vector<Cell>& cells, double resolution) const = 0;
 };
 
-std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm();
+/// num_threads (>= 1) walk the two trees in ratioContradictedBoth; the rest runs on one.
+std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm(int num_threads = 1);
 std::unique_ptr<DetectionAlgorithm> makeThesisAlgorithm();
-std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm);
+std::unique_ptr<DetectionAlgorithm> makeAlgorithm(Algorithm algorithm, int num_threads = 1);
 
 }  // namespace spatial_change_detection
 

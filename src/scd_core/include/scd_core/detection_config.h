@@ -103,6 +103,9 @@ struct DetectionConfig
   /// Compare only inside this box; none = all space.
   std::optional<SearchableBox> searchable;
   Algorithm algorithm = Algorithm::Fast;
+  /// Threads of the `fast` comparison walk (the subtrees below the root's first levels are
+  /// shared out; the cells found are the same for any number). >= 1.
+  int num_threads = 2;
 
   /// @return empty if valid, else what is wrong (ratios outside [0, 1] or NaN, negative volume,
   ///         searchable box with min >= max or non-finite corners).

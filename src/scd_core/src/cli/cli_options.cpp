@@ -63,8 +63,10 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
       return false;
     }
     const Algorithm algorithm = o->config.algorithm;
+    const int num_threads = o->config.num_threads;
     o->config = value == "spec" ? DetectionConfig::spec() : DetectionConfig();
     o->config.algorithm = algorithm;
+    o->config.num_threads = num_threads;
     return true;
   }
   if (flag == "--center")
@@ -110,6 +112,14 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
       return true;
     }
     *error = "--viewpoint needs X,Y,Z in metres, got '" + value + "'";
+    return false;
+  }
+  if (flag == "--threads")
+  {
+    o->config.num_threads = std::atoi(value.c_str());
+    if (o->config.num_threads >= 1 && value.find_first_not_of("0123456789") == std::string::npos)
+      return true;
+    *error = "--threads needs an integer >= 1, got '" + value + "'";
     return false;
   }
   if (flag == "--repeat")
@@ -170,7 +180,7 @@ std::string cliUsage()
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
          "              [--viewpoint X,Y,Z ...]\n"
-         "              [--center extent|cells] [--algorithm fast|thesis] [--repeat 1]\n"
+         "              [--center extent|cells] [--algorithm fast|thesis] [--threads 2] [--repeat 1]\n"
          "              [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
@@ -183,7 +193,8 @@ std::string cliUsage()
          "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"
          "--viewpoint X,Y,Z (repeatable, m): where the sensor stood; a cell is inconsistent only if the\n"
          "tree that calls it free had a line of sight to it (a static camera: give its position).\n"
-         "later flags override single values. --repeat N reports the median cycle time.\n"
+         "later flags override single values. --threads: of the comparison walk (same result for any).\n"
+         "--repeat N reports the median cycle time.\n"
          "--frame: the frame of the octree files (they carry none); default: the frame_id of the\n"
          "regions/searchable YAML, else world; a YAML file in another frame is an error.\n"
          "--export (repeatable): every inconsistent cell centre with kind and cluster, ASCII PLY or PCD.\n"
