@@ -17,7 +17,8 @@ from .cache import Cache, file_hash, key_of, tree_hash
 DETECT_FLAGS = {"exceeding_ratio": "--exceeding-ratio", "missing_ratio": "--missing-ratio",
                 "volume_threshold_m3": "--volume-threshold", "tolerance_m": "--tolerance",
                 "min_cells": "--min-cells", "min_extent_m": "--min-extent", "min_width_m": "--min-width",
-                "free_max_probability": "--free-max-probability"}
+                "free_max_probability": "--free-max-probability",
+                "occupied_min_probability": "--occupied-min-probability"}
 
 
 def detect_args(params):
