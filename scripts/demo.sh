@@ -6,7 +6,9 @@
 #   4. the detector compares them in octree mode, and the "after" octree with regions generated
 #      from the World Model (regions mode);
 #   5. the live ROS chain (file2octomap_msg -> detector_node -> wm_json_bridge) turns the
-#      inconsistencies into JSON World Model updates naming the objects, in a durable journal.
+#      inconsistencies into JSON World Model updates naming the objects, in a durable journal;
+#   6. the same while the robot drives: the map grows and updates arrive as it goes, with the
+#      frames from first view to update (bench/run_live.sh).
 # Output: demo_output/ (bags, octrees, reports, journal). Run through `make demo`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -66,5 +68,15 @@ for mode in octree regions; do
   step "World Model updates, $mode mode (journal: $out/journal_$mode.jsonl)"
   rosrun wm_json_bridge wm_journal "$out/journal_$mode.jsonl"
 done
+
+step "6. live: the robot drives the aisle after the changes, the map grows, updates arrive as it goes"
+# The live bench's chain (bench/run_live.sh): rosbag at real rate -> builder (publishing after
+# every cloud) -> detector (10 Hz) -> bridge; frames from first view to update.
+LIVE_OUT="$out/live" LIVE_RESULT="$out/live.md" bench/run_live.sh >"$out/live.log" 2>&1 ||
+  echo "the live pass failed; see $out/live.log" >&2
+if [ -f "$out/live.md" ]; then
+  sed -n '/^| change/,/^$/p' "$out/live.md"
+  grep '^World Model updates' "$out/live.md" || true
+fi
 echo
 echo "demo output in $out"
