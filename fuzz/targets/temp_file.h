@@ -19,6 +19,8 @@ inline const std::string& tempPath(const char* suffix)
     const char* dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
     return std::string(dir) + "/scd_fuzz_" + std::to_string(getpid()) + suffix;
   }();
+  static const bool cleaned_at_exit = std::atexit([] { std::remove(path.c_str()); }) == 0;
+  (void)cleaned_at_exit;
   return path;
 }
 
