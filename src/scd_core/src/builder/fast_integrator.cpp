@@ -251,12 +251,11 @@ struct Scan
       if (start != kMoreVoxels)
         continue;
       RayWalk walk = w;  // w's address went to beginRay: a copy stays in registers
-      if (!crop_enabled)  // a jump to the box would start the walk elsewhere
-        for (std::int64_t n = safeSteps(key_origin, ray.key_end); n > 0; --n)
-        {
-          stepOnly(walk);
-          visit(walk.index);
-        }
+      for (std::int64_t n = walk.safe_steps; n > 0; --n)
+      {
+        stepOnly(walk);
+        visit(walk.index);
+      }
       while (stepWalk(walk, visit))
       {
       }

@@ -67,9 +67,15 @@ public:
     for (const std::uint64_t* p = b; p != e;)
     {
       const unsigned child = unsigned(*p >> shift) & 7u;
+      const auto in_child = [shift, child](std::uint64_t c) { return (unsigned(c >> shift) & 7u) == child; };
+      // Near the root a node holds most of the scan's codes: finding where a child's codes end by
+      // bisection instead of a scan saves a pass over all codes per tree level.
       const std::uint64_t* q = p + 1;
-      while (q != e && (unsigned(*q >> shift) & 7u) == child)
-        ++q;
+      if (e - p > 32)
+        q = std::partition_point(q, e, in_child);
+      else
+        while (q != e && in_child(*q))
+          ++q;
       bool child_created = false;
       if (!tree_.nodeChildExists(node, child))
       {

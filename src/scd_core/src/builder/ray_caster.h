@@ -91,6 +91,7 @@ struct RayWalk
   std::int64_t end_index;   // the ray's end voxel (the traversal stops there); -1: outside the grid
   double length;            // liboctomap's stop: the next voxel ends beyond the end point
   double exit;              // the next voxel starts outside the box (== length when uncropped)
+  std::int64_t safe_steps;  // steps that surely end neither test of stepWalk (see beginRay)
 };
 
 /**
@@ -164,6 +165,15 @@ inline RayStart beginRay(const octomap::OcTree& tree, const octomap::point3d& or
   w->end_index = end_index;
   w->length = length;
   w->exit = t_exit;
+  // The walk ends where it reaches the end voxel, or when the new voxel ends beyond the stop point
+  // (the end point, or where the ray leaves the box), i.e. holds it up to rounding far below a
+  // voxel. Each step moves one key axis by one, monotonically, so neither can happen before the
+  // walk is within a voxel or two of the stop point's voxel on each axis: at least
+  // sum |stop - key| - 6 steps. Those steps can skip the tests.
+  const octomap::OcTreeKey key_stop = tree.coordToKey(origin + direction * float(std::min(double(length), t_exit)));
+  w->safe_steps = -8;
+  for (unsigned i = 0; i < 3; ++i)
+    w->safe_steps += std::abs(int(key_stop[i]) - int(key[i]));
   // Else the next voxel starts outside the box (or after the end point).
   return t_min <= t_exit ? kMoreVoxels : kFirstVoxelOnly;
 }
@@ -203,22 +213,6 @@ inline void stepOnly(RayWalk& w)
     w.index += w.s[2];
     tz += w.d[2];
   }
-}
-
-/**
- * How many steps of an uncropped walk surely end neither test of stepWalk, so they can skip them.
- * Each step moves one key axis by one towards the end voxel, so reaching it takes sum |delta|
- * steps. The other end, "the new voxel ends beyond the end point", means the end point lies in
- * that voxel (up to rounding far below a voxel), and the end voxel holds it too: the two are at
- * most one voxel apart on each axis, which takes at least sum |delta| - 3 steps. The margin is
- * wider still.
- */
-inline std::int64_t safeSteps(const octomap::OcTreeKey& from, const octomap::OcTreeKey& to)
-{
-  std::int64_t n = 0;
-  for (unsigned a = 0; a < 3; ++a)
-    n += std::abs(int(to[a]) - int(from[a]));
-  return n - 8;
 }
 
 template <class Visit>
