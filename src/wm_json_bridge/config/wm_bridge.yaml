@@ -5,6 +5,8 @@
 model_path: ""                    # World Model JSON; "" = no model, documents are not attributed
 journal_path: "~/.ros/wm_json_bridge/updates.jsonl"   # durable JSON Lines journal (fsync per cycle)
 robot_id: "robot_1"               # named as the source robot in every document
+robots: []                        # fleet: robot ids merged into one journal, e.g. [robot_1, robot_2]; [] = one robot (robot_id) on ~inconsistencies
+robot_topic: "/{robot}/detector/inconsistencies"   # each fleet robot's InconsistencyArray topic
 
 # --- attribution to World Model objects -------------------------------------------------------------
 object_types: [box, pallet]                # node types that can go missing or move

@@ -13,8 +13,8 @@ import os
 
 from . import versions
 from .attribution import Attributor, moved_attribution
-from .confirmation import Confirmer
 from .detections import EXCEEDING, MISSING, Detection, merge_groups, merge_touching
+from .fleet import Fleet
 from .journal import Journal
 from .model import WorldModel
 from .tracking import Track, Tracker
@@ -37,10 +37,9 @@ class Bridge:
         self.model, self.model_path = self._load_model()
         self.attributor = Attributor(self.model, config)
         self.tracker = Tracker(config)
-        self.confirmer = Confirmer(config)
+        #: Per robot: confirmation and holdings; the fleet tracks are self.tracker.tracks.
+        self.fleet = Fleet(config, self.tracker.tracks)
         self._restore_tracks()
-        for track in self.tracker.tracks.values():
-            self.confirmer.seed(track.detection, track.last_seen)
         #: Documents written while starting (a model_version document a crash kept from the
         #: journal); the node publishes them like any other.
         self.startup_docs = self._journal_unrecorded_version()
@@ -65,16 +64,27 @@ class Bridge:
         return WorldModel.load(path), path
 
     def _restore_tracks(self):
-        """Rebuilds the live tracks from the journal: detected and not yet cleared."""
+        """Rebuilds the live tracks from the journal (detected and not yet cleared or resolved),
+        who holds them, and the tombstones of the holders a resolution overruled."""
         applied = {
             e["track_id"] for h in (self.model.history if self.model else []) for e in h["applied"]
         }
+        tombstones = {}  # (robot, track id) -> Detection
         for rec in self.journal.records:
             if rec.get("type") != DOC_INCONSISTENCY:
                 continue
             tid = rec["track_id"]
-            if rec["event"] == "cleared":
+            # Journals from before the fleet name one robot, in "source".
+            sources = list(rec.get("sources") or [rec["source"]["robot"]])
+            if rec["event"] in ("cleared", "resolved"):
                 self.tracker.tracks.pop(tid, None)
+                for robot in rec.get("holders", []):
+                    tombstones[(robot, tid)] = _detection_from_doc(rec)
+                continue
+            if rec["event"] == "seen" and tid in self.tracker.tracks:
+                track = self.tracker.tracks[tid]
+                track.sources, track.holders = sources, track.holders | {rec["source"]["robot"]}
+                track.last_seen = rec["last_seen"]
                 continue
             self.tracker.tracks[tid] = Track(
                 track_id=tid,
@@ -83,7 +93,14 @@ class Bridge:
                 last_seen=rec["last_seen"],
                 attribution=rec["attribution"],
                 applied=tid in applied,
+                sources=sources,
+                holders=set(sources),
             )
+        for tid, track in sorted(self.tracker.tracks.items()):
+            for robot in sorted(track.holders):
+                self.fleet.view(robot).seed(track.detection, track.last_seen, tid)
+        for (robot, _), det in sorted(tombstones.items()):
+            self.fleet.view(robot).seed(det, 0.0, None)
 
     def _journal_unrecorded_version(self):
         """A crash between writing a version file and journaling it leaves the file without its
@@ -134,20 +151,31 @@ class Bridge:
         # free regions stays one record.
         dets = [part for det in dets for part in self.attributor.split_over_objects(det, cycle.frame_id)]
         dets = self._one_missing_per_object(dets, cycle.frame_id)
+        robot = self._robot(cycle)
         # Candidates advance even if the journal write below fails: that cycle was seen.
-        dets = self.confirmer.filter(cycle.stamp_s, dets)
-        matches, unmatched, ending = self.tracker.match(dets)
+        dets = self.fleet.view(robot).confirmer.filter(cycle.stamp_s, dets)
+        plan = self.fleet.plan(robot, dets)
+        unmatched = plan.new
         base = self.journal.next_seq
         new_ids = {i: base + n for n, i in enumerate(unmatched)}
         atts = {i: self.attributor.attribute(dets[i], cycle.frame_id) for i in unmatched}
         self._pair_moves(dets, unmatched, new_ids, atts)
-        docs = [self._document(cycle, dets[i], new_ids[i], atts[i]) for i in unmatched]
-        docs += [self._cleared(cycle, self.tracker.tracks[tid]) for tid in ending]
+        docs = [
+            self._document(cycle, dets[i], new_ids[i], atts[i], [robot]) for i in unmatched
+        ]
+        docs += [
+            self._seen(cycle, dets[i], self.tracker.tracks[tid], robot)
+            for i, tid in sorted(plan.joins.items())
+        ]
+        docs += [
+            self._ended(cycle, self.tracker.tracks[tid], plan.ends[tid], robot)
+            for tid in sorted(plan.ends)
+        ]
         self.journal.append(docs)
         new_tracks = [
             Track(new_ids[i], dets[i], cycle.stamp_s, cycle.stamp_s, atts[i]) for i in unmatched
         ]
-        self.tracker.commit(cycle.stamp_s, dets, matches, new_tracks, ending)
+        self.fleet.commit(plan, cycle.stamp_s, dets, new_tracks)
         if self.config.apply_updates:
             docs += self._apply_confirmed(cycle)
         return docs, warnings
@@ -192,7 +220,10 @@ class Bridge:
             if ek in new_keys:
                 atts[index_of[ek]] = moved_attribution(m_att, disp, "exceeding", mk)
 
-    def _document(self, cycle, det, track_id, attribution):
+    def _robot(self, cycle):
+        return cycle.robot_id or self.config.robot_id
+
+    def _document(self, cycle, det, track_id, attribution, sources):
         return {
             "type": DOC_INCONSISTENCY,
             "event": "detected",
@@ -215,6 +246,7 @@ class Bridge:
             "cycles_seen": 1,
             "attribution": attribution,
             "source": self._source(cycle),
+            "sources": list(sources),
             "thresholds": {
                 "exceeding_ratio": cycle.exceeding_ratio,
                 "missing_ratio": cycle.missing_ratio,
@@ -224,23 +256,46 @@ class Bridge:
             "written_at": _now_iso(),
         }
 
-    def _cleared(self, cycle, track):
-        det = track.detection
-        doc = self._document(cycle, det, track.track_id, track.attribution)
+    def _seen(self, cycle, det, track, robot):
+        """Another robot confirms a live change: no new update, the sources grow."""
+        doc = self._document(
+            cycle, det, track.track_id, track.attribution, track.sources + [robot]
+        )
         doc.update(
             {
-                "event": "cleared",
-                "text": "gone: " + track.attribution.get("text", ""),
+                "event": "seen",
+                "text": "seen by %s too: %s" % (robot, track.attribution.get("text", "")),
+                "first_seen": track.first_seen,
+                "last_seen": cycle.stamp_s,
+                "cycles_seen": track.cycles_seen + 1,
+            }
+        )
+        return doc
+
+    def _ended(self, cycle, track, event, robot):
+        """``cleared``: its last holder no longer sees it; ``resolved``: one holder no longer
+        sees it while others still report it from older looks (fleet.py)."""
+        doc = self._document(
+            cycle, track.detection, track.track_id, track.attribution, track.sources
+        )
+        text = track.attribution.get("text", "")
+        doc.update(
+            {
+                "event": event,
+                "text": "gone: " + text if event == "cleared" else "resolved by %s: %s" % (robot, text),
                 "first_seen": track.first_seen,
                 "last_seen": track.last_seen,
                 "cycles_seen": track.cycles_seen,
             }
         )
+        if event == "resolved":
+            doc["resolved_by"] = robot
+            doc["holders"] = sorted(track.holders - {robot})
         return doc
 
     def _source(self, cycle):
         return {
-            "robot": self.config.robot_id,
+            "robot": self._robot(cycle),
             "node": cycle.source_node,
             "mode": cycle.mode,
             "model_id": cycle.model_id,

@@ -1,6 +1,7 @@
 """Parameters of the bridge (one dataclass; the node copies rosparams into it in one place)."""
 
 import math
+import re
 from dataclasses import dataclass, field, fields
 
 
@@ -12,8 +13,14 @@ class BridgeConfig:
     model_path: str = ""
     #: Journal file (JSON Lines); "~" is expanded.
     journal_path: str = "~/.ros/wm_json_bridge/updates.jsonl"
-    #: Robot named as the source of every document.
+    #: Robot named as the source of every document (one robot: ``robots`` empty).
     robot_id: str = "robot_1"
+    #: Fleet: robot ids (namespaces) whose inconsistencies one bridge merges (fleet.py); each is
+    #: subscribed on ``robot_topic`` with ``{robot}`` replaced. [] = one robot on the node's
+    #: ``inconsistencies`` topic, named ``robot_id``.
+    robots: list = field(default_factory=list)
+    #: Inconsistency topic of each robot of ``robots``.
+    robot_topic: str = "/{robot}/detector/inconsistencies"
     #: Node types that are objects (an occupied volume that can go missing or move).
     object_types: list = field(default_factory=lambda: ["box", "pallet"])
     #: Node types that hold objects (their free space is where unknown objects show up).
@@ -56,6 +63,16 @@ class BridgeConfig:
         """Raises ValueError naming the first bad parameter."""
         _check(bool(self.journal_path), "journal_path must not be empty")
         _check(bool(self.robot_id), "robot_id must not be empty")
+        for robot in self.robots:
+            _check(
+                bool(_ROBOT_ID.match(robot)),
+                "robots: %r is not a robot id ([A-Za-z0-9_]+, a namespace)" % robot,
+            )
+        _check(len(set(self.robots)) == len(self.robots), "robots: an id is given twice")
+        _check(
+            not self.robots or "{robot}" in self.robot_topic,
+            "robot_topic must contain {robot}, got %r" % self.robot_topic,
+        )
         for name in (
             "attribution_tolerance_m",
             "merge_exceeding_gap_m",
@@ -124,6 +141,9 @@ def _coerce(key, value, default):
     if not isinstance(value, str):
         raise ValueError("%s must be a string, got %r" % (key, value))
     return value
+
+
+_ROBOT_ID = re.compile(r"^[A-Za-z0-9_]+$")
 
 
 def _check(ok, message):

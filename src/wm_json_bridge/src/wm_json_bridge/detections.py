@@ -58,6 +58,8 @@ class Cycle:
     missing_ratio: float = 0.0
     volume_threshold_m3: float = 0.0
     source_node: str = ""
+    #: Robot whose detector sent the cycle; "" = the bridge's robot_id (one robot).
+    robot_id: str = ""
 
 
 def merge_touching(dets, gap_m):

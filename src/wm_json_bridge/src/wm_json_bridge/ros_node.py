@@ -3,7 +3,9 @@
 With master_reconnect.py, the only modules of the package that import rospy or messages.
 """
 
+import functools
 import json
+import threading
 
 import rospy
 from scd_common.node_help import exit_if_help
@@ -25,7 +27,7 @@ def config_from_params():
     return BridgeConfig.from_dict(values)
 
 
-def cycle_from_msg(msg, source_node):
+def cycle_from_msg(msg, source_node, robot_id=""):
     dets = [
         Detection(
             kind=_KINDS.get(i.kind, "kind_%d" % i.kind),
@@ -51,6 +53,7 @@ def cycle_from_msg(msg, source_node):
         missing_ratio=msg.missing_ratio,
         volume_threshold_m3=msg.volume_threshold,
         source_node=source_node,
+        robot_id=robot_id,
     )
 
 
@@ -67,15 +70,32 @@ class BridgeNode:
             self.bridge.model_path or "(none)",
         )
         self.pub = rospy.Publisher("world_model_updates", String, queue_size=1000)
+        # rospy runs each subscription's callbacks in its own thread; the bridge is one state.
+        self._lock = threading.Lock()
         self._publish(self.bridge.startup_docs)
-        self.sub = rospy.Subscriber(
-            "inconsistencies", InconsistencyArray, self._on_cycle, queue_size=100
-        )
+        topics = {"": "inconsistencies"}
+        if config.robots:
+            topics = {r: config.robot_topic.replace("{robot}", r) for r in config.robots}
+        self.subs = [
+            rospy.Subscriber(
+                topic,
+                InconsistencyArray,
+                functools.partial(self._on_cycle, robot_id=robot),
+                queue_size=100,
+            )
+            for robot, topic in sorted(topics.items())
+        ]
+        if config.robots:
+            rospy.loginfo("wm_json_bridge: fleet of %d robots: %s", len(topics), topics)
 
-    def _on_cycle(self, msg):
+    def _on_cycle(self, msg, robot_id=""):
         source = msg._connection_header.get("callerid", "") if msg._connection_header else ""
+        with self._lock:
+            self._process(cycle_from_msg(msg, source, robot_id))
+
+    def _process(self, cycle):
         try:
-            docs, warnings = self.bridge.process(cycle_from_msg(msg, source))
+            docs, warnings = self.bridge.process(cycle)
         except OSError as e:
             rospy.logerr_throttle(
                 5.0, "wm_json_bridge: journal write failed, cycle dropped: %s" % e

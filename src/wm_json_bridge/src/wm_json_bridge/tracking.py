@@ -24,6 +24,9 @@ class Track:
     cycles_seen: int = 1
     missed: int = 0
     applied: bool = False
+    #: Fleet tracks (fleet.py): robots that reported it, in order, and those reporting it now.
+    sources: list = field(default_factory=list)
+    holders: set = field(default_factory=set)
 
 
 class Tracker:
