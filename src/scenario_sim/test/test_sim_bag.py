@@ -191,3 +191,22 @@ def test_scene_without_rack_is_rejected(tmp_path, capsys):
     scene.write_text("objects:\n  - {id: p, type: person, pose: {position: [0, 0, 0]}}\n")
     assert main([str(scene), "--out", str(tmp_path / "x.bag"), "--quiet"]) == 2
     assert "no rack" in capsys.readouterr().err
+
+
+def test_fleet_robot_has_its_topics_under_its_namespace_and_prefixed_frames(tmp_path, capsys):
+    out = tmp_path / "r2.bag"
+    assert main([EXAMPLE_SCENE, "--trajectory", "aisle", "--out", str(out), "--frames", "2",
+                 "--duration", "1", "--robot", "robot_2", "--quiet"]) == 0
+    with rosbag.Bag(str(out)) as bag:
+        topics = set(bag.get_type_and_topic_info().topics)
+    assert topics == {t if t.startswith("/tf") else "/robot_2" + t for t in EXPECTED_TYPES}
+    img = _messages(out, "/robot_2/camera/depth_registered/image_raw")[0]
+    assert img.header.frame_id == "robot_2/" + OPTICAL
+    buf = _tf_buffer(out)
+    chain = ["world", "robot_2/base_link", "robot_2/arm_base_link", "robot_2/ee_link",
+             "robot_2/camera_link", "robot_2/camera_rgb_frame", "robot_2/" + OPTICAL]
+    for parent, child in zip(chain, chain[1:]):
+        assert buf.can_transform_core(parent, child, img.header.stamp)[0]
+    assert main([EXAMPLE_SCENE, "--out", str(tmp_path / "x.bag"), "--robot", "robot/2",
+                 "--quiet"]) == 2
+    assert "--robot 'robot/2'" in capsys.readouterr().err

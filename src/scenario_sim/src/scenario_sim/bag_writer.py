@@ -70,8 +70,17 @@ def _tf_message(samples_tf, stamp):
     return TFMessage(transforms=[transform_msg(p, c, t, stamp) for p, c, t in samples_tf])
 
 
-def write_bag(path, scenario, progress=None, start_s=DEFAULT_START_S):
+def robot_topics(robot=""):
+    """The bag's topics; a fleet robot's camera topics are under /<robot> (tf stays global)."""
+    if not robot:
+        return dict(TOPICS)
+    return {k: (v if k.startswith("tf") else "/" + robot + v) for k, v in TOPICS.items()}
+
+
+def write_bag(path, scenario, progress=None, start_s=DEFAULT_START_S, fleet_robot=""):
     """Render every frame of scenario into a bag at path. progress: callable(n) per frame.
+    fleet_robot: a fleet robot's id: camera topics under /<robot>, frames <robot>/... (scenario's
+    cfg.robot must carry the prefixed frames: RobotFrames.prefixed).
 
     Returns the number of image frames written. Raises OSError if the bag cannot be written.
     """
@@ -79,23 +88,24 @@ def write_bag(path, scenario, progress=None, start_s=DEFAULT_START_S):
     frame_id = robot.rgb_optical
     static = robot.static_transforms()
     frame_set = set(scenario.frame_indices)
+    topics = robot_topics(fleet_robot)
     count = 0
     with rosbag.Bag(path, "w") as bag:
         for k, sample in enumerate(scenario.samples):
             stamp = rospy.Time.from_sec(start_s + sample.t_s)
             if k == 0:
                 msg = _tf_message(static, stamp)
-                bag.write(TOPICS["tf_static"], msg, stamp,
-                          connection_header=_latched_header(TOPICS["tf_static"], msg))
+                bag.write(topics["tf_static"], msg, stamp,
+                          connection_header=_latched_header(topics["tf_static"], msg))
             moving = [(robot.world, robot.base, sample.world_from_base),
                       (robot.arm_base, robot.ee, sample.arm_base_from_ee)]
-            bag.write(TOPICS["tf"], _tf_message(moving, stamp), stamp)
+            bag.write(topics["tf"], _tf_message(moving, stamp), stamp)
             if k not in frame_set:
                 continue
             frame = scenario.render(sample)
             for kind, arr, enc in (("rgb", frame.rgb, "rgb8"), ("depth", frame.depth_mm, "16UC1")):
-                bag.write(TOPICS[kind], image_msg(arr, enc, frame_id, stamp), stamp)
-                bag.write(TOPICS[kind + "_info"], camera_info_msg(cam, frame_id, stamp), stamp)
+                bag.write(topics[kind], image_msg(arr, enc, frame_id, stamp), stamp)
+                bag.write(topics[kind + "_info"], camera_info_msg(cam, frame_id, stamp), stamp)
             count += 1
             if progress is not None:
                 progress(1)

@@ -1,6 +1,7 @@
 """make_scenario command line: scene YAML -> OpenNI2-layout rosbag + ground-truth YAML."""
 import argparse
 import os
+import re
 import sys
 import time
 
@@ -39,6 +40,9 @@ def build_parser():
     p.add_argument("--no-calibration-error", action="store_true",
                    help="render from exactly the pose tf claims")
     p.add_argument("--ideal", action="store_true", help="no sensor noise at all")
+    p.add_argument("--robot", default="",
+                   help="fleet robot id: camera topics under /ROBOT/camera/..., tf frames "
+                        "ROBOT/base_link ... ROBOT/camera_rgb_optical_frame (world shared)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
 
@@ -50,6 +54,9 @@ def config_from_args(args):
         device_seed=args.device_seed, target_rack=args.rack,
         calibration_error=not args.no_calibration_error,
         trajectory=TrajectoryConfig(kind=args.trajectory, duration_s=args.duration))
+    if args.robot and not re.match(r"^[A-Za-z][A-Za-z0-9_]*$", args.robot):
+        raise ValueError("--robot %r: a robot id is a ROS name (letters, digits, _)" % args.robot)
+    cfg.robot = cfg.robot.prefixed(args.robot)
     if args.ideal:
         cfg.noise = DepthNoiseConfig.ideal()
     return cfg.validate()
@@ -74,7 +81,7 @@ def main(argv=None):
     start = time.monotonic()
     with tqdm(total=len(scenario.frame_indices), unit="frame", disable=args.quiet,
               desc=os.path.basename(args.out)) as bar:
-        n = write_bag(args.out, scenario, progress=bar.update)
+        n = write_bag(args.out, scenario, progress=bar.update, fleet_robot=args.robot)
     with open(truth_path(args.out, args.truth), "w") as f:
         yaml.safe_dump(scenario.ground_truth(args.scene), f, default_flow_style=None,
                        sort_keys=False)

@@ -5,7 +5,7 @@ ee_link (the two moving transforms of the tf tree). The fixed part of the tree
 (base_link -> arm_base_link, ee_link -> camera_link -> optical frames) is in ``RobotFrames``.
 The camera looks along ee_link's x axis (UR convention: x out of the tool flange).
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scd_common.rotations import invert_transform, make_transform, matrix_from_rpy
@@ -28,6 +28,14 @@ class RobotFrames:
     arm_mount_height_m: float = 0.7    # base_link -> arm_base_link, arm on top of the base
     camera_on_tool_m: tuple = (0.04, 0.0, 0.03)   # ee_link -> camera_link
     depth_from_rgb_y_m: float = 0.025  # camera_rgb_frame y - camera_depth_frame y
+
+    def prefixed(self, robot):
+        """The same frames of robot ``robot`` of a fleet: ``robot/base_link``, ...,
+        ``robot/camera_link`` (one tf tree under one master needs unique names); world is shared."""
+        if not robot:
+            return self
+        return replace(self, base=f"{robot}/{self.base}", arm_base=f"{robot}/{self.arm_base}",
+                       ee=f"{robot}/{self.ee}", camera=f"{robot}/{self.camera}")
 
     @property
     def rgb_optical(self):
