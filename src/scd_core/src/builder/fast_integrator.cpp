@@ -25,6 +25,8 @@ namespace
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
 // Rays a casting thread takes at a time: a few image rows at 640 px.
 constexpr std::size_t kRaysPerChunk = 2048;
+// Below this, a second thread for the keys costs more than it saves.
+constexpr std::size_t kMinPointsToSplit = 50000;
 
 bool finite(const octomap::point3d& p)
 {
@@ -42,9 +44,12 @@ inline bool pointKey(double factor, const octomap::point3d& p, octomap::OcTreeKe
   bool inside = true;
   for (unsigned i = 0; i < 3; ++i)
   {
-    const double scaled = std::floor(factor * double(p(i)));
+    const double scaled = factor * double(p(i));
+    // floor(scaled) in [-half, half) is scaled in [-half, half); NaN fails both.
     inside = inside && scaled >= -kHalfRange && scaled < kHalfRange;
-    (*k)[i] = octomap::key_type(inside ? int(scaled) + int(kHalfRange) : 0);
+    // floor without the library's general expansion: truncate, then one down for negative fractions.
+    const int truncated = inside ? int(scaled) : 0;
+    (*k)[i] = octomap::key_type(truncated - int(double(truncated) > scaled) + int(kHalfRange));
   }
   return inside;
 }
@@ -106,6 +111,7 @@ struct ScanBuffers
   };
   std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
   std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
+  std::vector<octomap::OcTreeKey> second_near_keys, second_far_keys;  // the same, from the second thread
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
   std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
@@ -125,6 +131,15 @@ struct ScanBuffers
 
 namespace
 {
+/** One share of the points turned into keys. */
+struct KeyPass
+{
+  std::vector<octomap::OcTreeKey>& near;
+  std::vector<octomap::OcTreeKey>& far;
+  octomap::OcTreeKey lo, hi;
+  std::size_t skipped;
+};
+
 /** The per-scan work, on either mark store (dense grid or hash map). */
 struct Scan
 {
@@ -146,6 +161,41 @@ struct Scan
     r.end = origin + direction * float(max_range);
     r.key_end = tree.coordToKey(r.end);
     return r;
+  }
+
+  /**
+   * Keys of points[first, last) into pass->near (within reach voxels of the origin on every axis)
+   * or pass->far, growing pass->lo/hi over the near keys and the far keys' cut ends.
+   */
+  void keysOf(const octomap::Pointcloud& points, std::size_t first, std::size_t last, double factor, long reach,
+              KeyPass* pass) const
+  {
+    pass->near.clear();
+    pass->far.clear();
+    pass->near.reserve(last - first);
+    for (std::size_t j = first; j < last; ++j)
+    {
+      octomap::OcTreeKey k;
+      if (!pointKey(factor, points[j], &k))
+      {
+        ++pass->skipped;
+        continue;
+      }
+      bool near = true;
+      for (unsigned i = 0; i < 3; ++i)
+        near = near && std::labs(long(k[i]) - long(key_origin[i])) <= reach;
+      if (near)
+      {
+        pass->near.push_back(k);
+        grow(&pass->lo, &pass->hi, k);
+      }
+      else
+      {
+        // Only the cut end (within max_range) needs to be inside the grid.
+        pass->far.push_back(k);
+        grow(&pass->lo, &pass->hi, cutRay(tree.keyToCoord(k)).key_end);
+      }
+    }
   }
 
   /** The ray to an in-range endpoint voxel's centre, shortened by carve_stop. @return false: nothing to carve. */
@@ -338,8 +388,7 @@ void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* sta
   sortedCodes(buf.free[0].list, &buf.occupied, crop, marks, &buf.parts[0].list, &buf.scratch);
   for (std::thread& t : threads)
     t.join();
-  for (auto i : buf.touched)
-    marks.clear(i);
+  marks.clearEach(buf.touched);
   buf.codes.swap(buf.parts[0].list);
   for (std::size_t t = 1; t < n; ++t)
   {
@@ -434,32 +483,28 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   stats.input_points = points_world.size();
   // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
-  octomap::OcTreeKey lo = scan.key_origin, hi = scan.key_origin;
-  scan.buf.near_keys.reserve(points_world.size());
   const double factor = 1. / tree.getResolution();
-  for (const octomap::point3d& p : points_world)
+  KeyPass pass{ scan.buf.near_keys, scan.buf.far_keys, scan.key_origin, scan.key_origin, 0 };
+  const std::size_t n = points_world.size();
+  // Two threads for a big cloud: the keys of the second half go to lists of their own, appended
+  // after the first half's (the order only decides the order of the rays, not the tree).
+  const bool split = config_.num_threads > 1 && n >= kMinPointsToSplit;
+  KeyPass second{ scan.buf.second_near_keys, scan.buf.second_far_keys, scan.key_origin, scan.key_origin, 0 };
+  std::thread helper;
+  if (split)
+    helper = std::thread([&] { scan.keysOf(points_world, n / 2, n, factor, reach, &second); });
+  scan.keysOf(points_world, 0, split ? n / 2 : n, factor, reach, &pass);
+  if (split)
   {
-    octomap::OcTreeKey k;
-    if (!pointKey(factor, p, &k))
-    {
-      ++stats.skipped_points;
-      continue;
-    }
-    bool near = true;
-    for (unsigned i = 0; i < 3; ++i)
-      near = near && std::labs(long(k[i]) - long(scan.key_origin[i])) <= reach;
-    if (near)
-    {
-      scan.buf.near_keys.push_back(k);
-      grow(&lo, &hi, k);
-    }
-    else
-    {
-      // Only the cut end (within max_range) needs to be inside the grid.
-      scan.buf.far_keys.push_back(k);
-      grow(&lo, &hi, scan.cutRay(tree.keyToCoord(k)).key_end);
-    }
+    helper.join();
+    scan.buf.near_keys.insert(scan.buf.near_keys.end(), second.near.begin(), second.near.end());
+    scan.buf.far_keys.insert(scan.buf.far_keys.end(), second.far.begin(), second.far.end());
+    grow(&pass.lo, &pass.hi, second.lo);
+    grow(&pass.lo, &pass.hi, second.hi);
+    pass.skipped += second.skipped;
   }
+  stats.skipped_points = pass.skipped;
+  octomap::OcTreeKey lo = pass.lo, hi = pass.hi;
 
   stats.prepare_ms = msSince(&t);
   for (unsigned i = 0; i < 3; ++i)

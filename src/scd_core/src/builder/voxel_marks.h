@@ -131,6 +131,14 @@ public:
     return true;
   }
   void clear(std::int64_t i) { __atomic_store_n(&cells_[i], std::uint8_t(0), __ATOMIC_RELAXED); }
+  /** clear() of each index, with the cell pointer in a register (byte stores may alias cells_). */
+  template <class Indices>
+  void clearEach(const Indices& indices)
+  {
+    std::uint8_t* const cells = cells_;
+    for (const std::int64_t i : indices)
+      __atomic_store_n(&cells[i], std::uint8_t(0), __ATOMIC_RELAXED);
+  }
 
   /**
    * markFree for the casting loop, without a branch: the store goes to a scratch byte when the
@@ -190,6 +198,12 @@ public:
     return true;
   }
   void clear(std::int64_t i) { marks_.erase(i); }
+  template <class Indices>
+  void clearEach(const Indices& indices)
+  {
+    for (const std::int64_t i : indices)
+      marks_.erase(i);
+  }
   VoxelMarkMap& freeMarker(std::uint8_t*) { return *this; }
   octomap::OcTreeKey keyOf(std::int64_t i) const { return unpackKey(std::uint64_t(i)); }
 

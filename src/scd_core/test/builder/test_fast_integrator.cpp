@@ -235,6 +235,28 @@ TEST(FastIntegrator, EqualsInsertPointCloudWithDiscretizeWithMaxRange)
   EXPECT_TRUE(sameTree(*c.ours, *c.discrete));
 }
 
+TEST(FastIntegrator, BigCloudOnTwoThreadsEqualsInsertPointCloudWithDiscretize)
+{
+  // Over 50 000 points: with two threads the keys of each half are computed apart and joined.
+  octomap::Pointcloud pc = wall(1.5f, 0.6f, 0.004f);
+  pc.push_back(wall(3.f, 0.6f, 0.02f));  // in the second half, and far beyond 1.52 m
+  const octomap::Pointcloud lib_input = pc;
+  pc.push_back(std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f);  // in the second half: skipped
+  ASSERT_GT(pc.size(), 60000u);
+  for (double max_range_m : { -1., 1.52 })  // 1.52 m: cuts the far wall's rays and the near one's corners
+  {
+    IntegratorConfig cfg = config(0.05, 2);
+    cfg.sensor_model.max_range_m = max_range_m;
+    FastIntegrator integrator(cfg);
+    auto ours = integrator.makeTree(), discrete = integrator.makeTree();
+    const octomap::point3d origin(0.02f, -0.1f, 0.05f);
+    const IntegrationStats s = integrator.integrate(pc, origin, *ours);
+    discrete->insertPointCloud(lib_input, origin, max_range_m, false, true);
+    EXPECT_EQ(s.skipped_points, 1u);
+    EXPECT_TRUE(sameTree(*ours, *discrete)) << "max_range " << max_range_m;
+  }
+}
+
 TEST(FastIntegrator, CloseToPlainInsertPointCloud)
 {
   Comparison c(config(0.02));
