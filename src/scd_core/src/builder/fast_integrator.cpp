@@ -25,8 +25,6 @@ namespace
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
 // Rays a casting thread takes at a time: a few image rows at 640 px.
 constexpr std::size_t kRaysPerChunk = 2048;
-// Below this, a second thread for the keys costs more than it saves.
-constexpr std::size_t kMinPointsToSplit = 50000;
 
 bool finite(const octomap::point3d& p)
 {
@@ -111,13 +109,15 @@ struct ScanBuffers
   };
   std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
   std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
-  std::vector<octomap::OcTreeKey> second_near_keys, second_far_keys;  // the same, from the second thread
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
   std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
   std::vector<PerThread<IndexList>> free;     // per thread: mark indices of newly free voxels
   std::vector<PerThread<std::vector<std::uint64_t>>> parts;  // per thread: sorted update codes
   std::vector<std::uint64_t> codes, merged, scratch;
+  // Sorting on the helper threads: their scratch and histograms, kept between scans like the rest.
+  std::vector<PerThread<std::vector<std::uint64_t>>> thread_scratch;
+  std::vector<PerThread<std::vector<std::size_t>>> thread_counts;
 
   void clear()
   {
@@ -131,7 +131,7 @@ struct ScanBuffers
 
 namespace
 {
-/** One share of the points turned into keys. */
+/** Points turned into keys. */
 struct KeyPass
 {
   std::vector<octomap::OcTreeKey>& near;
@@ -350,7 +350,8 @@ void castAll(const Scan& scan, Marks& marks, int n)
 /** Turns one thread's free voxels (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */
 template <class Marks>
 void sortedCodes(const IndexList& free_indices, const std::vector<octomap::OcTreeKey>* occupied,
-                 const KeyBox* crop, Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
+                 const KeyBox* crop, Marks& marks, std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch,
+                 std::vector<std::size_t>* count = nullptr)
 {
   codes->clear();
   codes->reserve(free_indices.size() + (occupied ? occupied->size() : 0));
@@ -364,7 +365,10 @@ void sortedCodes(const IndexList& free_indices, const std::vector<octomap::OcTre
   if (occupied)
     for (const octomap::OcTreeKey& k : *occupied)
       codes->push_back(updateCode(k, true));
-  sortCodes(codes, scratch);
+  if (count)
+    sortCodes(codes, scratch, count);
+  else
+    sortCodes(codes, scratch);
 }
 
 /** Builds the sorted update codes (per thread, then merged) into buf.codes and leaves the marks all zero again. */
@@ -375,13 +379,19 @@ void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* sta
   const std::size_t n = buf.free.size();
   buf.parts.resize(n);
   std::vector<std::thread> threads;
-  std::vector<PerThread<std::vector<std::uint64_t>>> scratch(n > 1 ? n - 1 : 0);
+  auto& scratch = buf.thread_scratch;
+  auto& counts = buf.thread_counts;
+  scratch.resize(n > 1 ? n - 1 : 0);
+  counts.resize(scratch.size());
   const KeyBox* crop = scan.crop_enabled ? &scan.crop : nullptr;
   for (std::size_t t = 1; t < n; ++t)
   {
     if (parallel)
       threads.emplace_back(
-          [&, t] { sortedCodes(buf.free[t].list, nullptr, crop, marks, &buf.parts[t].list, &scratch[t - 1].list); });
+          [&, t] {
+            sortedCodes(buf.free[t].list, nullptr, crop, marks, &buf.parts[t].list, &scratch[t - 1].list,
+                        &counts[t - 1].list);
+          });
     else
       sortedCodes(buf.free[t].list, nullptr, crop, marks, &buf.parts[t].list, &buf.scratch);
   }
@@ -485,24 +495,9 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
   const double factor = 1. / tree.getResolution();
   KeyPass pass{ scan.buf.near_keys, scan.buf.far_keys, scan.key_origin, scan.key_origin, 0 };
-  const std::size_t n = points_world.size();
-  // Two threads for a big cloud: the keys of the second half go to lists of their own, appended
-  // after the first half's (the order only decides the order of the rays, not the tree).
-  const bool split = config_.num_threads > 1 && n >= kMinPointsToSplit;
-  KeyPass second{ scan.buf.second_near_keys, scan.buf.second_far_keys, scan.key_origin, scan.key_origin, 0 };
-  std::thread helper;
-  if (split)
-    helper = std::thread([&] { scan.keysOf(points_world, n / 2, n, factor, reach, &second); });
-  scan.keysOf(points_world, 0, split ? n / 2 : n, factor, reach, &pass);
-  if (split)
-  {
-    helper.join();
-    scan.buf.near_keys.insert(scan.buf.near_keys.end(), second.near.begin(), second.near.end());
-    scan.buf.far_keys.insert(scan.buf.far_keys.end(), second.far.begin(), second.far.end());
-    grow(&pass.lo, &pass.hi, second.lo);
-    grow(&pass.lo, &pass.hi, second.hi);
-    pass.skipped += second.skipped;
-  }
+  // One thread: a second one for half the points saved ~1.5 ms on an idle machine but, when it
+  // waited for a core on a busy one, cost up to 10 ms.
+  scan.keysOf(points_world, 0, points_world.size(), factor, reach, &pass);
   stats.skipped_points = pass.skipped;
   octomap::OcTreeKey lo = pass.lo, hi = pass.hi;
 

@@ -199,7 +199,12 @@ void splitSort(std::uint64_t* b, std::uint64_t* e, unsigned splits_left, std::ve
 void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch)
 {
   thread_local std::vector<std::size_t> count;  // histograms, kept to avoid a 200 kB allocation per call
-  splitSort(codes->data(), codes->data() + codes->size(), 3, scratch, &count);
+  sortCodes(codes, scratch, &count);
+}
+
+void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch, std::vector<std::size_t>* count)
+{
+  splitSort(codes->data(), codes->data() + codes->size(), 3, scratch, count);
 }
 
 void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,

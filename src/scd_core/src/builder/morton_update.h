@@ -7,6 +7,7 @@
 #define SCD_CORE_BUILDER_MORTON_UPDATE_H
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,8 @@ octomap::OcTreeKey keyOfCode(std::uint64_t code);
 
 /** Sorts codes ascending (splits on high differing bits, then LSD radix sort on the rest). */
 void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch);
+/** The same with the caller's histogram buffer (a short-lived thread's own would be new each time). */
+void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* scratch, std::vector<std::size_t>* count);
 
 /**
  * Applies each update (at most one per key) as OcTree::updateNode(key, hit/miss, lazy_eval=false)

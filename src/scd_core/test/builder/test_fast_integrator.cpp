@@ -237,11 +237,11 @@ TEST(FastIntegrator, EqualsInsertPointCloudWithDiscretizeWithMaxRange)
 
 TEST(FastIntegrator, BigCloudOnTwoThreadsEqualsInsertPointCloudWithDiscretize)
 {
-  // Over 50 000 points: with two threads the keys of each half are computed apart and joined.
+  // A camera-sized cloud: many chunks of rays on two threads, NaN and far points at its end.
   octomap::Pointcloud pc = wall(1.5f, 0.6f, 0.004f);
-  pc.push_back(wall(3.f, 0.6f, 0.02f));  // in the second half, and far beyond 1.52 m
+  pc.push_back(wall(3.f, 0.6f, 0.02f));  // far beyond 1.52 m
   const octomap::Pointcloud lib_input = pc;
-  pc.push_back(std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f);  // in the second half: skipped
+  pc.push_back(std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f);  // skipped
   ASSERT_GT(pc.size(), 60000u);
   for (double max_range_m : { -1., 1.52 })  // 1.52 m: cuts the far wall's rays and the near one's corners
   {
