@@ -31,33 +31,11 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
-class PlainProgress:
-    """Progress for a log file or CI output: a plain line every 5 % (a bar's carriage returns
-    would pile up into one unreadable line)."""
-
-    def __init__(self, total, stream=sys.stderr):
-        self.total, self.done, self.stream, self.last = max(total, 1), 0, stream, -1
-
-    def tick(self, what):
-        self.done += 1
-        step = 100 * self.done // self.total // 5
-        if step != self.last:
-            self.last = step
-            print(f"run_eval: {100 * self.done // self.total:3d} % ({self.done}/{self.total}) {what}",
-                  file=self.stream, flush=True)
-
-    def close(self):
-        pass
-
-
 def progress(total):
-    """A progress display and its tick(description) callback: a tqdm bar on a terminal, plain
-    lines otherwise."""
-    if not sys.stderr.isatty():
-        plain = PlainProgress(total)
-        return plain, plain.tick
-    from tqdm import tqdm
-    bar = tqdm(total=total, unit="step", dynamic_ncols=True, mininterval=2.0)
+    """A progress display (scd_common.progress: a bar on a terminal, plain lines in a log) and
+    its tick(description) callback."""
+    from scd_common.progress import progress as make_progress
+    bar = make_progress(total, "run_eval", unit="step")
 
     def tick(what):
         bar.set_description(what[:60])

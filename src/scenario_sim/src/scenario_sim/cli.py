@@ -75,12 +75,13 @@ def main(argv=None):
     except (SceneError, ValueError, OSError) as e:
         print(f"make_scenario: error: {e}", file=sys.stderr)
         return 2
-    from tqdm import tqdm
+    from scd_common.progress import progress
 
     from .bag_writer import write_bag   # ROS import only once the input is known to be good
     start = time.monotonic()
-    with tqdm(total=len(scenario.frame_indices), unit="frame", disable=args.quiet,
-              desc=os.path.basename(args.out)) as bar:
+    # A bar on a terminal; a status line every few seconds in a log (roslaunch, CI).
+    with progress(len(scenario.frame_indices), os.path.basename(args.out), unit="frame",
+                  disable=args.quiet) as bar:
         n = write_bag(args.out, scenario, progress=bar.update, fleet_robot=args.robot)
     with open(truth_path(args.out, args.truth), "w") as f:
         yaml.safe_dump(scenario.ground_truth(args.scene), f, default_flow_style=None,
