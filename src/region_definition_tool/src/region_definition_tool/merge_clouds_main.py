@@ -66,7 +66,7 @@ def merge(config: MergeConfig, out=sys.stderr) -> np.ndarray:
     """
     import rosbag
     from scd_common.pcd import write_pcd
-    from tqdm import tqdm
+    from scd_common.progress import progress
 
     from .bag_clouds import Stats, iter_world_points, load_tf, select_topics
     from .cloud_math import VoxelAccumulator
@@ -80,7 +80,7 @@ def merge(config: MergeConfig, out=sys.stderr) -> np.ndarray:
             raise ValueError(f"{config.bag}: no PointCloud2 or depth image topics")
         total = sum(bag.get_message_count(t) for t in clouds + depths)
         buffer = load_tf(bag)
-        bar = tqdm(total=total, desc="merging", unit="msg", file=out)
+        bar = progress(total, "merging", unit="msg", stream=out)
         for points in iter_world_points(bag, buffer, config.target_frame, clouds, depths, stats,
                                         config.pixel_stride, config.max_range_m, bar.update):
             grid.add(points)

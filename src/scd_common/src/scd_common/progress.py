@@ -13,10 +13,13 @@ class LineProgress:
         self.stream = stream if stream is not None else sys.stderr
         self.every_s, self.clock = every_s, clock
         self.done, self.start = 0, clock()
-        self.last = None
+        self.last, self.postfix = None, ""
 
     def set_description(self, desc):
         self.desc = desc
+
+    def set_postfix(self, **values):
+        self.postfix = ", ".join(f"{k}={v}" for k, v in values.items())
 
     def update(self, n=1):
         self.done += n
@@ -24,8 +27,9 @@ class LineProgress:
         if self.last is None or now - self.last >= self.every_s or self.done >= self.total:
             self.last = now
             pct = 100 * self.done // self.total if self.total else 100
+            extra = f", {self.postfix}" if self.postfix else ""
             print(f"{self.desc}: {pct:3d} % ({self.done}/{self.total} {self.unit}, "
-                  f"{now - self.start:.0f} s)", file=self.stream, flush=True)
+                  f"{now - self.start:.0f} s{extra})", file=self.stream, flush=True)
 
     def close(self):
         pass
