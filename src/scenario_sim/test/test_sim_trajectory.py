@@ -62,3 +62,24 @@ def test_unknown_kind_and_missing_rack_are_rejected():
         TrajectoryConfig(kind="fly").validate()
     with pytest.raises(ValueError, match="no rack r9"):
         Scenario(SCENE, ScenarioConfig(target_rack="r9"))
+
+
+def test_aisle_range_drives_only_that_part_of_the_aisle():
+    cfg = ScenarioConfig(trajectory=TrajectoryConfig(kind="aisle", aisle_x_range_m=(-0.5, 1.0)),
+                         calibration_error=False)
+    samples = Scenario(SCENE, cfg).samples
+    xs = [(invert_transform(RACK.pose) @ np.array([*s.world_from_base[:3, 3], 1.0]))[0]
+          for s in (samples[0], samples[-1])]
+    assert xs == pytest.approx([-0.5, 1.0])
+    assert samples[-1].t_s == pytest.approx(1.5 / 0.3, abs=1 / 30)
+    with pytest.raises(ValueError, match="X_MIN < X_MAX"):
+        TrajectoryConfig(kind="aisle", aisle_x_range_m=(1.0, 0.0)).validate()
+
+
+def test_aisle_range_option_parses_and_rejects_garbage():
+    from scenario_sim.cli import build_parser, config_from_args
+    args = build_parser().parse_args(["s.yaml", "--out", "x.bag", "--aisle-range=-1,0.8"])
+    assert config_from_args(args).trajectory.aisle_x_range_m == (-1.0, 0.8)
+    args = build_parser().parse_args(["s.yaml", "--out", "x.bag", "--aisle-range", "1:2"])
+    with pytest.raises(ValueError, match="X_MIN,X_MAX"):
+        config_from_args(args)

@@ -7,6 +7,7 @@ from wm_json_bridge.config import BridgeConfig
 from wm_json_bridge.detections import Cycle
 from wm_json_bridge.journal import read_journal
 
+from test_attribution import det
 from test_bridge import GONE_B3, NEW_L0
 
 
@@ -37,6 +38,17 @@ def test_same_change_seen_by_two_robots_is_one_update_naming_both(tmp_path, exam
     recs = read_journal(b.journal.path).records
     assert [r["event"] for r in recs if r["track_id"] == 1] == ["detected", "seen"]
     assert recs[-1]["text"].startswith("seen by robot_2 too: object box_b3 missing")
+
+
+def test_two_robots_seeing_different_parts_of_one_missing_box_name_one_change(
+    tmp_path, example_path
+):
+    left = det("missing", (-0.12, -0.37, 0.95), (0.08, 0.15, 0.1), region_id="box_b3")
+    right = det("missing", (0.12, -0.37, 0.95), (0.08, 0.15, 0.1), region_id="box_b3")
+    b = make(tmp_path, example_path)
+    assert run(b, "robot_1", 1, [left]) == [("detected", 1, ["robot_1"], "robot_1")]
+    # The centres are 0.24 m apart (> dedup_distance_m), but both are box_b3 missing.
+    assert run(b, "robot_2", 1.5, [right]) == [("seen", 1, ["robot_1", "robot_2"], "robot_2")]
 
 
 def test_change_contradicted_by_a_later_look_of_another_robot_is_resolved(tmp_path, example_path):

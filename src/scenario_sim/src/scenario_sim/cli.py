@@ -37,6 +37,9 @@ def build_parser():
                    help="seeds the camera's fixed depth error (same for every recording of one "
                         "camera; default 0)")
     p.add_argument("--rack", default="", help="rack id the trajectory is built around")
+    p.add_argument("--aisle-range", default="", metavar="X_MIN,X_MAX",
+                   help="aisle pass: x range to drive [m, rack frame] (default: every rack + 1 m "
+                        "each side)")
     p.add_argument("--no-calibration-error", action="store_true",
                    help="render from exactly the pose tf claims")
     p.add_argument("--ideal", action="store_true", help="no sensor noise at all")
@@ -53,13 +56,24 @@ def config_from_args(args):
         resolution=args.resolution, frames=args.frames, decimate=args.decimate, seed=args.seed,
         device_seed=args.device_seed, target_rack=args.rack,
         calibration_error=not args.no_calibration_error,
-        trajectory=TrajectoryConfig(kind=args.trajectory, duration_s=args.duration))
+        trajectory=TrajectoryConfig(kind=args.trajectory, duration_s=args.duration,
+                                    aisle_x_range_m=_range(args.aisle_range)))
     if args.robot and not re.match(r"^[A-Za-z][A-Za-z0-9_]*$", args.robot):
         raise ValueError("--robot %r: a robot id is a ROS name (letters, digits, _)" % args.robot)
     cfg.robot = cfg.robot.prefixed(args.robot)
     if args.ideal:
         cfg.noise = DepthNoiseConfig.ideal()
     return cfg.validate()
+
+
+def _range(text):
+    if not text:
+        return ()
+    try:
+        lo, hi = (float(v) for v in text.split(","))
+    except ValueError:
+        raise ValueError(f"--aisle-range {text!r}: expected X_MIN,X_MAX in metres") from None
+    return (lo, hi)
 
 
 def truth_path(bag_path, truth=""):

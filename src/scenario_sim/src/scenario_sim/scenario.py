@@ -59,7 +59,8 @@ class Scenario:
         self.scene, self.cfg = scene, cfg.validate()
         self.camera = CameraConfig.for_resolution(cfg.resolution)
         rack = self._target_rack()
-        self.samples = make_trajectory(cfg.trajectory, rack, cfg.robot, self._aisle_extent(rack))
+        self.samples = make_trajectory(cfg.trajectory, rack, cfg.robot,
+                                       cfg.trajectory.aisle_x_range_m or self._aisle_extent(rack))
         ticks = np.arange(0, len(self.samples), cfg.decimate)
         if 0 < cfg.frames < len(ticks):
             ticks = ticks[np.round(np.linspace(0, len(ticks) - 1, cfg.frames)).astype(int)]

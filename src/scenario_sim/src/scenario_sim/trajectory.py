@@ -72,6 +72,9 @@ class TrajectoryConfig:
     standoff_m: float = 1.3            # camera distance in front of the rack's picking face
     aisle_speed_mps: float = 0.3
     camera_height_m: float = 1.1       # aisle pass only
+    #: aisle pass only: (x_min, x_max) [m] in the rack frame to drive; () = every rack + 1 m each
+    #: side. A fleet's robots cover overlapping parts of one aisle this way.
+    aisle_x_range_m: tuple = ()
     sweep_rows_m: list = field(default_factory=lambda: [1.6, 1.05, 0.55])   # arm sweep heights
     sweep_width_frac: float = 0.35     # arm sweep: x extent as a fraction of the rack length
 
@@ -81,6 +84,10 @@ class TrajectoryConfig:
             raise ValueError(f"trajectory kind must be 'arm' or 'aisle', got {self.kind!r}")
         if self.rate_hz <= 0 or self.standoff_m <= 0 or self.aisle_speed_mps <= 0:
             raise ValueError("trajectory rate_hz, standoff_m and aisle_speed_mps must be > 0")
+        if self.aisle_x_range_m and not (len(self.aisle_x_range_m) == 2
+                                         and self.aisle_x_range_m[0] < self.aisle_x_range_m[1]):
+            raise ValueError(f"aisle x range must be X_MIN,X_MAX with X_MIN < X_MAX, got "
+                             f"{self.aisle_x_range_m!r}")
         return self
 
 

@@ -154,7 +154,7 @@ class Bridge:
         robot = self._robot(cycle)
         # Candidates advance even if the journal write below fails: that cycle was seen.
         dets = self.fleet.view(robot).confirmer.filter(cycle.stamp_s, dets)
-        plan = self.fleet.plan(robot, dets)
+        plan = self.fleet.plan(robot, dets, lambda d: self._missing_object(d, cycle.frame_id))
         unmatched = plan.new
         base = self.journal.next_seq
         new_ids = {i: base + n for n, i in enumerate(unmatched)}
@@ -188,13 +188,14 @@ class Bridge:
         gets one "object X missing", with the pieces' summed volume and joint bounds.
         """
 
-        def object_of(det):
-            if det.kind != MISSING:
-                return None
-            att = self.attributor.attribute(det, frame_id)
-            return att["object_id"] if att.get("type") == "object_missing" else None
+        return merge_groups(dets, lambda d: self._missing_object(d, frame_id))
 
-        return merge_groups(dets, object_of)
+    def _missing_object(self, det, frame_id):
+        """The modelled object a missing detection is attributed to, or None."""
+        if det.kind != MISSING:
+            return None
+        att = self.attributor.attribute(det, frame_id)
+        return att["object_id"] if att.get("type") == "object_missing" else None
 
     def _pair_moves(self, dets, unmatched, new_ids, atts):
         """Turns missing/exceeding pairs (new ones, or a new one with a live track) into moves."""

@@ -8,7 +8,9 @@ change before; the merge rules follow from that:
   its holdings, each linked to the fleet track it supports (the journal's track, its ``track_id``)
   or to None (a *tombstone*: the robot still reports a change the fleet has resolved).
 - A new detection of robot R that matches a live fleet track R does not hold (same matching rules
-  as across cycles) makes R a holder and a source of it: a ``seen`` document, no new update.
+  as across cycles, or the same modelled object missing: two robots see different parts of one
+  box, so their centres differ) makes R a holder and a source of it: a ``seen`` document, no new
+  update.
 - A detection matching nothing is a new fleet track: the ``detected`` document (the update).
 - R *lets go* of a change when its cycles stop reporting it (for more than
   ``dedup_max_missed_cycles`` cycles): its map now agrees with the model there. The fleet track
@@ -76,8 +78,11 @@ class Fleet:
             self.views[robot] = RobotView(self.config)
         return self.views[robot]
 
-    def plan(self, robot, dets):
-        """Matches one robot's confirmed detections of a cycle. No state changes."""
+    def plan(self, robot, dets, object_of=lambda det: None):
+        """Matches one robot's confirmed detections of a cycle. No state changes.
+
+        ``object_of(det)``: the modelled object a missing detection is attributed to, or None.
+        """
         view = self.view(robot)
         plan = FleetPlan(robot)
         plan.held, unmatched, plan.let_go = view.holdings.match(dets)
@@ -88,7 +93,18 @@ class Fleet:
         sub = [dets[i] for i in unmatched]
         joins, new, _ = others.match(sub)
         plan.joins = {unmatched[j]: tid for j, tid in joins.items()}
-        plan.new = [unmatched[j] for j in new]
+        by_object = {
+            (t.detection.kind, t.attribution.get("object_id")): tid
+            for tid, t in sorted(others.tracks.items())
+            if t.attribution.get("type") == "object_missing"
+        }
+        for j in new:
+            key = (sub[j].kind, object_of(sub[j]))
+            tid = by_object.get(key) if key[1] is not None else None
+            if tid is not None and tid not in plan.joins.values():
+                plan.joins[unmatched[j]] = tid
+            else:
+                plan.new.append(unmatched[j])
         for rid in plan.let_go:
             tid = view.link.get(rid)
             if tid is None or tid not in self.tracks:
