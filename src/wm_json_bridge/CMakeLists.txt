@@ -23,4 +23,5 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # The pytest unit tests (test/test_*.py) run from the workspace test runner without a master.
   add_rostest(test/bridge_crash_restart.test)
+  add_rostest(test/fleet.test)
 endif()

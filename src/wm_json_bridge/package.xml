@@ -26,4 +26,12 @@
   <test_depend>rostest</test_depend>
   <exec_depend>scenario_sim</exec_depend>
   <test_depend>python3-pytest</test_depend>
+  <!-- fleet.test runs launch/fleet.launch -->
+  <test_depend>spatial_change_detection</test_depend>
+  <test_depend>octomap_file_tools</test_depend>
+  <test_depend>scd_core</test_depend>
+  <test_depend>rosbag</test_depend>
+  <test_depend>nodelet</test_depend>
+  <test_depend>depth_image_proc</test_depend>
+  <test_depend>rosnode</test_depend>
 </package>
