@@ -63,12 +63,6 @@ add_library(scd_builder
   src/builder/yaml_param_source.cpp
 )
 target_link_libraries(scd_builder ${PROJECT_NAME} ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
-# Lets GCC inline liboctomap's header templates (getNodeChild, nodeChildExists, ...) into the
-# tree update instead of calling them through the PLT, as -fPIC alone assumes they may be
-# interposed by another definition.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(scd_builder PRIVATE -fno-semantic-interposition)
-endif()
 
 # Offline CLI: rosrun scd_core detect --model M.bt --target T.bt --json out.json
 add_executable(scd_detect
