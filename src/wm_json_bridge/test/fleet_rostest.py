@@ -103,11 +103,13 @@ class FleetTest(unittest.TestCase):
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             if self.launch.poll() is not None:
-                self.fail("fleet.launch ended (%d) while waiting for %s" % (self.launch.returncode, what))
+                self.fail("fleet.launch ended (%d) while waiting for %s"
+                          % (self.launch.returncode, what))
             if cond():
                 return
             time.sleep(0.5)
-        self.fail("timed out waiting for %s; journal: %s" % (what, [r["text"] for r in self.journal()]))
+        self.fail("timed out waiting for %s; journal: %s"
+                  % (what, [r["text"] for r in self.journal()]))
 
     def test_three_robots_one_journal_each_change_once_with_its_sources(self):
         self.make_data()
@@ -135,7 +137,8 @@ class FleetTest(unittest.TestCase):
         killed_at = len(self.journal())
         self.wait_for("robot_3 on box_new", lambda: any(
             "robot_3" in r["sources"] for r in box_new_docs()), 120)
-        self.wait_for("the end of the bags", lambda: "/fleet_player" not in rosnode_list(master), 120)
+        self.wait_for("the end of the bags",
+                      lambda: "/fleet_player" not in rosnode_list(master), 120)
         time.sleep(3.0)  # the last cycles in flight reach the journal
 
         recs = self.journal()  # read_journal raises on a gap in seq

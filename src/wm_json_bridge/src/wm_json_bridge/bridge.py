@@ -283,7 +283,9 @@ class Bridge:
         doc.update(
             {
                 "event": event,
-                "text": "gone: " + text if event == "cleared" else "resolved by %s: %s" % (robot, text),
+                "text": (
+                    "gone: " + text if event == "cleared" else "resolved by %s: %s" % (robot, text)
+                ),
                 "first_seen": track.first_seen,
                 "last_seen": track.last_seen,
                 "cycles_seen": track.cycles_seen,
