@@ -42,6 +42,9 @@ command -v debootstrap >/dev/null || {
 }
 
 root=$(mktemp -d "${WORK_DIR:-/var/tmp}/scd_fresh_${dist}_XXXX")
+# mktemp makes it 0700: inside the chroot that is "/", which an unprivileged user (the fault tests
+# run writers as nobody) could then not even traverse. A real machine's / is 0755.
+chmod 0755 "$root"
 mounts=()
 cleanup() {
   local i
