@@ -14,7 +14,6 @@ import argparse
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -73,12 +72,6 @@ def pass_s(bag):
         return b.get_end_time() - b.get_start_time()
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
-
-
 class Listener:
     def __init__(self, n):
         import rospy
@@ -98,24 +91,6 @@ class Listener:
                 self.builder[robot] = {kv.key: kv.value for kv in status.values}
 
 
-def node_pids():
-    """{node name: pid} of every node up, asked over each node's XML-RPC API."""
-    import rosgraph
-    import rosnode
-    import xmlrpc.client
-    master = rosgraph.Master("/fleet_bench")
-    pids = {}
-    for name in rosnode.get_node_names():
-        try:
-            uri = rosnode.get_api_uri(master, name, skip_cache=True)
-            code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/fleet_bench")
-            if code == 1:
-                pids[name] = int(pid)
-        except (OSError, rosnode.ROSNodeIOException, xmlrpc.client.Error):
-            pass
-    return pids
-
-
 def one_run(n, bags, work, args):
     """Plays n robots' bags at once; returns per-robot figures."""
     log = os.path.join(work, "fleet_%d.log" % n)
@@ -130,7 +105,7 @@ def one_run(n, bags, work, args):
         deadline = time.monotonic() + 60
         pids = {}
         while time.monotonic() < deadline:
-            pids = node_pids()
+            pids = proc_stats.node_pids("/fleet_bench")
             if sum(p.startswith("/robot_") for p in pids) >= 4 * n and {
                     "/fleet_player", "/wm_json_bridge", "/model_publisher"} <= set(pids):
                 break
@@ -242,7 +217,7 @@ def main():
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
     bags = make_data(args.work, args.max_robots)
-    port = free_port()
+    port = proc_stats.free_port()
     os.environ["ROS_MASTER_URI"] = "http://localhost:%d" % port
     core = subprocess.Popen(["roscore", "-p", str(port)], stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)

@@ -1,6 +1,7 @@
 """Resident memory and CPU time of a process, read from /proc (Linux), and the growth figures a
 soak run is judged by. No third-party module: the robot's image may not have psutil."""
 import os
+import socket
 
 import numpy as np
 
@@ -45,3 +46,31 @@ def growth_mib_per_min(times_s, rss, warmup_s):
 def percentile(values, q):
     """q-th percentile (0..100) of values, None when empty."""
     return float(np.percentile(values, q)) if len(values) else None
+
+
+def free_port():
+    """A TCP port nothing listens on now (for a private roscore)."""
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+def node_pids(caller, names=None):
+    """{node name: pid} of the nodes that are up (`names`, or every node the master knows), asked
+    over each node's XML-RPC API; caller is this process's name towards the nodes."""
+    import xmlrpc.client
+
+    import rosgraph
+    import rosnode
+    master = rosgraph.Master(caller)
+    pids = {}
+    for name in (rosnode.get_node_names() if names is None else names):
+        try:
+            uri = rosnode.get_api_uri(master, name, skip_cache=True)
+            if uri:
+                code, _, pid = xmlrpc.client.ServerProxy(uri).getPid(caller)
+                if code == 1:
+                    pids[name] = int(pid)
+        except (OSError, rosnode.ROSNodeIOException, xmlrpc.client.Error):
+            pass
+    return pids

@@ -17,7 +17,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -83,29 +82,6 @@ def recordings(args):
     return bag, model
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        return s.getsockname()[1]
-
-
-def node_pids(names):
-    """{node name: pid} of the nodes that are up (asked over each node's XML-RPC API)."""
-    import rosnode
-    import xmlrpc.client
-    pids = {}
-    for name in names:
-        try:
-            uri = rosnode.get_api_uri(rosnode.rosgraph.Master("/soak"), name, skip_cache=True)
-            if uri:
-                code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/soak")
-                if code == 1:
-                    pids[name] = int(pid)
-        except (OSError, rosnode.ROSNodeIOException, xmlrpc.client.Error):
-            pass
-    return pids
-
-
 class Listener:
     """The detector's cycle times and the builder's counters, as they arrive."""
 
@@ -149,7 +125,7 @@ def soak(args, bag, model, journal, env, log):
         while time.monotonic() < deadline and len(pids) < len(NODES):
             if launch.poll() is not None:
                 raise RuntimeError(f"roslaunch exited ({launch.returncode}); see {log}")
-            pids = node_pids(NODES)
+            pids = proc_stats.node_pids("/soak", NODES)
             time.sleep(1.0)
         if len(pids) < len(NODES):
             raise RuntimeError(f"nodes not up after 60 s: {sorted(set(NODES) - set(pids))}; see {log}")
@@ -200,7 +176,7 @@ def main(argv=None):
         return 2
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     bag, model = recordings(args)
-    port = str(free_port())
+    port = str(proc_stats.free_port())
     work = tempfile.mkdtemp(prefix="soak_run_")
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROS_PORT=port,
                ROS_LOG_DIR=os.path.join(work, "log"))
