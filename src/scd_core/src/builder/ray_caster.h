@@ -179,12 +179,9 @@ inline RayStart beginRay(const octomap::OcTree& tree, const octomap::point3d& or
 }
 
 /**
- * One step of liboctomap's loop, without branches on the step axis (they were mispredicted on
- * ~0.4 of the steps): the same comparisons in the same tie order (x only if strictly smallest,
- * then y, else z), so the same voxels. Calls visit(index) for the new voxel if it is on the ray.
- * @return false when the walk is over
+ * One step of liboctomap's loop: the same comparisons in the same tie order (x only if strictly
+ * smallest, then y, else z), so the same voxels; no end tests (stepWalk adds them).
  */
-/** The step of stepWalk, without its end tests. */
 inline void stepOnly(RayWalk& w)
 {
   double& tx = w.t[0];
@@ -215,36 +212,15 @@ inline void stepOnly(RayWalk& w)
   }
 }
 
+/**
+ * stepOnly, then the end tests. Calls visit(index) for the new voxel if it is on the ray.
+ * @return false when the walk is over
+ */
 template <class Visit>
 inline bool stepWalk(RayWalk& w, Visit& visit)
 {
-  double& tx = w.t[0];
-  double& ty = w.t[1];
-  double& tz = w.t[2];
-  if (tx < ty)
-  {
-    if (tx < tz)
-    {
-      w.index += w.s[0];
-      tx += w.d[0];
-    }
-    else
-    {
-      w.index += w.s[2];
-      tz += w.d[2];
-    }
-  }
-  else if (ty < tz)
-  {
-    w.index += w.s[1];
-    ty += w.d[1];
-  }
-  else
-  {
-    w.index += w.s[2];
-    tz += w.d[2];
-  }
-  const double t_min = std::min(std::min(tx, ty), tz);
+  stepOnly(w);
+  const double t_min = std::min(std::min(w.t[0], w.t[1]), w.t[2]);
   if (__builtin_expect((w.index == w.end_index) | (t_min > w.exit), 0))
   {
     if (w.index != w.end_index && t_min <= w.length)
