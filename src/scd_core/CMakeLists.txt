@@ -43,6 +43,7 @@ add_library(${PROJECT_NAME}
   src/confined_path.cpp
   src/detection.cpp
   src/detection_config.cpp
+  src/incremental_detection.cpp
   src/octree_io.cpp
   src/regions_io.cpp
   src/registration.cpp
@@ -54,6 +55,7 @@ target_link_libraries(${PROJECT_NAME} ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES}
 add_library(scd_builder
   src/builder/box_clear.cpp
   src/builder/builder_params.cpp
+  src/builder/changed_bounds.cpp
   src/builder/depth_to_points.cpp
   src/builder/fast_integrator.cpp
   src/builder/integrator_config.cpp
@@ -133,6 +135,7 @@ if(CATKIN_ENABLE_TESTING)
   core_add_gtest(scd_test_builder_core
     test/builder/test_box_clear.cpp
     test/builder/test_builder_inputs.cpp
+    test/builder/test_changed_bounds.cpp
     test/builder/test_fast_integrator.cpp
     test/builder/test_integrator_changes.cpp
     test/builder/test_morton_update.cpp
@@ -142,6 +145,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")
   target_link_libraries(scd_test_builder_core scd_builder)
+
+  # Incremental cycles against the full comparison, with the builder's changed boxes.
+  core_add_gtest(scd_test_incremental test/test_incremental_detection.cpp)
+  target_link_libraries(scd_test_incremental scd_builder)
 
   core_add_gtest(scd_test_result_json test/cli/test_result_json.cpp src/cli/result_json.cpp)
   target_include_directories(scd_test_result_json PRIVATE src/cli)

@@ -15,6 +15,7 @@
 #include "scd_core/algorithm.h"
 
 #include "clusters.h"
+#include "region_compare.h"
 
 namespace spatial_change_detection
 {
@@ -87,9 +88,11 @@ OverlapCount countBelow(const octomap::OcTree& tree, const octomap::OcTreeNode* 
 class JointWalk
 {
 public:
+  /// region (optional): only leaves overlapping it are compared, whole (cut to clip alone).
   JointWalk(const octomap::OcTree& tree, const octomap::OcTree& other, const BoundingBox* clip,
-            const EvidenceRule& rule, double ratio)
-    : tree_(tree), other_(other), clip_(clip), rule_(rule), ratio_(ratio), resolution_(tree.getResolution())
+            const EvidenceRule& rule, double ratio, const BoundingBox* region = nullptr)
+    : tree_(tree), other_(other), clip_(clip), region_(region), rule_(rule), ratio_(ratio),
+      resolution_(tree.getResolution())
   {
   }
 
@@ -111,7 +114,10 @@ public:
     return std::move(found_);
   }
 
-  bool inClip(const Cell& cell) const { return !clip_ || cell.box(resolution_).overlaps(*clip_); }
+  bool inClip(const Cell& cell) const
+  {
+    return (!clip_ || cell.box(resolution_).overlaps(*clip_)) && (!region_ || cell.box(resolution_).overlaps(*region_));
+  }
 
   /// The walk from `node` (on `cell`) down, with `peer` the node of `other` at depth `peer_depth`
   /// on or around the cube.
@@ -181,6 +187,7 @@ private:
   const octomap::OcTree& tree_;
   const octomap::OcTree& other_;
   const BoundingBox* clip_;
+  const BoundingBox* region_;
   const EvidenceRule rule_;
   const double ratio_;
   const double resolution_;
@@ -470,6 +477,13 @@ private:
   int num_threads_;
 };
 }  // namespace
+
+std::vector<Cell> ratioContradictedNear(const octomap::OcTree& tree, const octomap::OcTree& other,
+                                        const BoundingBox* clip, const BoundingBox& region, const EvidenceRule& rule,
+                                        double ratio)
+{
+  return JointWalk(tree, other, clip, rule, ratio, &region).run();
+}
 
 std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm(int num_threads)
 {
