@@ -23,7 +23,7 @@ sys.path.insert(0, EVAL_DIR)
 
 from scd_common.boxes import Box  # noqa: E402
 from scd_eval import bench, datasets, grid  # noqa: E402
-from scd_eval.scoring import outside_ambiguous, score_class  # noqa: E402
+from scd_eval.scoring import counted_clusters, score_class  # noqa: E402
 from scd_eval.tools import Pipeline  # noqa: E402
 
 NEAR_CHANGE_M = 0.15
@@ -115,7 +115,8 @@ def analyse(ds, pipe, label, verbose):
         lines = [registration_line(pipe, ds, recs, r)]
         for kind in ("exceeding", "missing"):
             changes = r.truth.changes(kind)
-            clusters = outside_ambiguous(r.truth, [d for d in r.detections[label] if d.kind == kind], margin)
+            clusters = counted_clusters(changes, [d for d in r.detections[label] if d.kind == kind],
+                                        margin, getattr(r.truth, "ambiguous", ()))
             score = score_class(changes, r.truth.unmoving, clusters, margin)
             totals[kind].append(score)
             used = {m.cluster_index for m in score.matches}

@@ -19,12 +19,14 @@ import numpy as np
 from scd_common.pcd import read_pcd_fields
 
 from .geometry import Box
+from .touching import connected_groups
 from .truth import PairTruth
 
 DEPTH_CHANGE_M = 0.02
 CHANGED_FRACTION = 0.5
 UNCHANGED_FRACTION = 0.2
 MIN_OBJECT_PIXELS = 200   # label fragments smaller than this are segmentation crumbs
+TOUCH_VOXEL_M = 0.02      # the octree resolution of the real bench: what "touching" means to it
 
 
 @dataclass
@@ -67,9 +69,11 @@ def _objects(capture):
 
 @dataclass
 class MosdPairTruth(PairTruth):
-    """PairTruth plus the ambiguous objects (neither changes nor negatives)."""
+    """PairTruth plus the ambiguous objects (neither changes nor negatives) and, per kind, how
+    many groups of touching changes there are (touching.py: the one-to-one ceiling)."""
 
     ambiguous: list = field(default_factory=list)
+    change_groups: dict = field(default_factory=dict)
 
 
 def pair_truth(model, target):
@@ -77,11 +81,13 @@ def pair_truth(model, target):
     truth = MosdPairTruth()
     za, zb = model.z, target.z
     closer = np.isnan(za) | (za - zb > DEPTH_CHANGE_M)      # NaN in zb compares False
+    surfaces = {"exceeding": [], "missing": []}
     for g, mask in _objects(target):
         frac = float(np.mean(closer[mask]))
         box = _box(target, mask, f"{target.name}:obj{g}")
         if frac >= CHANGED_FRACTION:
             truth.exceeding.append(box)
+            surfaces["exceeding"].append(target.xyz[mask & closer])
         elif frac <= UNCHANGED_FRACTION:
             truth.unmoving.append(box)
         else:
@@ -92,10 +98,12 @@ def pair_truth(model, target):
         box = _box(model, mask, f"{model.name}:obj{g}")
         if frac >= CHANGED_FRACTION:
             truth.missing.append(box)
+            surfaces["missing"].append(model.xyz[mask & farther])
         elif frac > UNCHANGED_FRACTION:
             # Partly gone (moved by less than its size, or partly hidden by what came in front):
             # a missing cluster over its vacated part is neither right nor wrong.
             truth.ambiguous.append(box)
+    truth.change_groups = {kind: connected_groups(pts, TOUCH_VOXEL_M) for kind, pts in surfaces.items()}
     return truth
 
 

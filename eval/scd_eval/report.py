@@ -89,7 +89,29 @@ def pair_table(pairs, table7=None):
     return _table(header, rows)
 
 
-def summary_entry(by_rule, margin, profile=""):
+def one_to_one_ceiling(results):
+    """{kind: (changed objects, groups of touching ones)} over a real set's pairs, or {} when the
+    truth does not know which changes touch (the simulated sets)."""
+    out = {}
+    for kind in CLASSES:
+        groups = [r.truth.change_groups.get(kind) for r in results
+                  if getattr(r.truth, "change_groups", None)]
+        if groups and None not in groups:
+            out[kind] = (sum(len(r.truth.changes(kind)) for r in results), sum(groups))
+    return out
+
+
+def ceiling_line(ceiling):
+    """The eval.md sentence of one_to_one_ceiling (empty when unknown)."""
+    if not ceiling:
+        return ""
+    parts = [f"{kind} {g} groups of {n} objects ({pct(g / n if n else None)})"
+             for kind, (n, g) in ceiling.items()]
+    return ("One-to-one ceiling (changed objects whose changed surfaces touch within one voxel are "
+            "one connected change, so one cluster can match only one of them): " + "; ".join(parts) + ".")
+
+
+def summary_entry(by_rule, margin, profile="", ceiling=None):
     """summary.json entry of one data set: default parameters per class under the one-to-one
     rule (top level, as before) and under each rule (``rules``), the prototype, the grid."""
     scores = by_rule["one-to-one"]
@@ -102,6 +124,9 @@ def summary_entry(by_rule, margin, profile=""):
             d = s.as_dict()
             d["volume_error_median"], d["volume_ratio_median"] = volume_errors(s)
             out[kind] = d
+    if ceiling:
+        out["one_to_one_ceiling"] = {k: {"objects": n, "groups": g, "tpr": g / n if n else None}
+                                     for k, (n, g) in ceiling.items()}
     if "prototype" in scores:
         out["prototype_exceeding"] = scores["prototype"]["exceeding"].as_dict()
     points = grid.table9() + grid.real_grid()

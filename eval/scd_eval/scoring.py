@@ -5,7 +5,8 @@ Per class (exceeding, missing) of one pair:
   lies inside the change's box grown by ``margin_m`` (one voxel) on every side; each change is
   matched at most once, each cluster at most once (maximum matching, so the count does not depend
   on the order of the clusters);
-- a cluster matching no change is an FP (a second cluster inside an already matched box too);
+- a cluster matching no change is an FP (a second cluster inside an already matched box too),
+  unless its centre lies in an ``ignored`` box (ambiguous truth: neither right nor wrong);
 - an unmoving object whose box no cluster of that class overlaps (volume > 0) is a TN;
 - a change with no cluster is an FN.
 TPR = TP / (TP + FN), FPR = FP / (FP + TN); None when the denominator is 0.
@@ -88,14 +89,26 @@ def _max_matching(candidates, n_changes):
     return {i: j for j, i in enumerate(owner) if i is not None}
 
 
-def score_class(changes, unmoving, clusters, margin_m):
+def counted_clusters(changes, clusters, margin_m, ignored):
+    """The clusters the one-to-one rule counts: all but the unmatched ones centred in an ignored
+    box. Matching the subset gives the same number of matches (it keeps a maximum matching)."""
+    matched = _max_matching(_candidates(changes, clusters, margin_m), len(changes))
+    return [c for i, c in enumerate(clusters)
+            if i in matched or not any(b.contains(c.center, margin_m) for b in ignored)]
+
+
+def score_class(changes, unmoving, clusters, margin_m, ignored=()):
     """ClassScore of one class of one pair.
 
     changes: list of Box (ground-truth changes of this kind); unmoving: list of Box; clusters:
-    list of Detection of this kind; margin_m: how much each box is grown for matching [m].
+    list of Detection of this kind; margin_m: how much each box is grown for matching [m];
+    ignored: boxes of ambiguous truth. Every cluster may match a change (a cluster centred on a
+    change is right even where an ambiguous object's box overlaps that change's); of the rest,
+    those centred in an ignored box are neither FP nor counted against a TN.
     """
     if margin_m < 0:
         raise ValueError(f"margin_m must be >= 0, got {margin_m}")
+    clusters = counted_clusters(changes, clusters, margin_m, ignored)
     matched = _max_matching(_candidates(changes, clusters, margin_m), len(changes))
     score = ClassScore()
     for i, j in sorted(matched.items()):
@@ -162,18 +175,11 @@ def score_class_coverage(changes, unmoving, clusters, margin_m, found=COVERAGE_F
 RULES = ("one-to-one", "coverage")
 
 
-def outside_ambiguous(truth, clusters, margin_m):
-    """The clusters whose centre lies in no ambiguous object of the truth (grown by margin_m):
-    what the one-to-one rule scores."""
-    ambiguous = list(getattr(truth, "ambiguous", ()))
-    return [c for c in clusters if not any(b.contains(c.center, margin_m) for b in ambiguous)]
-
-
 def score_pair_rule(truth, detections, margin_m, rule="one-to-one", kinds=KINDS):
     """{kind: ClassScore} of one pair under the named matching rule (RULES).
 
-    Objects of ambiguous truth (truth.ambiguous, real data): one-to-one drops the clusters whose
-    centre lies in one; coverage lets a cluster that touches one go uncounted."""
+    Objects of ambiguous truth (truth.ambiguous, real data): one-to-one leaves uncounted the
+    unmatched clusters whose centre lies in one; coverage, the clusters that touch one."""
     ambiguous = list(getattr(truth, "ambiguous", ()))
     out = {}
     for kind in kinds:
@@ -182,8 +188,8 @@ def score_pair_rule(truth, detections, margin_m, rule="one-to-one", kinds=KINDS)
             out[kind] = score_class_coverage(truth.changes(kind), truth.unmoving, clusters,
                                              margin_m, ignored=ambiguous)
         elif rule == "one-to-one":
-            out[kind] = score_class(truth.changes(kind), truth.unmoving,
-                                    outside_ambiguous(truth, clusters, margin_m), margin_m)
+            out[kind] = score_class(truth.changes(kind), truth.unmoving, clusters, margin_m,
+                                    ignored=ambiguous)
         else:
             raise ValueError(f"unknown matching rule {rule!r}; one of {RULES}")
     return out

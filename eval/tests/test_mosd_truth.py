@@ -40,13 +40,24 @@ def test_added_removed_unmoving_and_ambiguous_objects(monkeypatch):
     assert abs(box.min[2] - 0.7) < 1e-3 and abs(box.max[2] - 0.7) < 2e-3
 
 
-def test_a_detection_inside_an_ambiguous_object_is_dropped():
+def test_an_unmatched_detection_inside_an_ambiguous_object_is_not_counted():
     truth = mosd.MosdPairTruth()
     truth.ambiguous.append(mosd.Box("x", (0, 0, 0), (1, 1, 1)))
     inside = Detection("exceeding", (0.5, 0.5, 0.5), (0.4, 0.4, 0.4), (0.6, 0.6, 0.6))
     outside = Detection("exceeding", (2.0, 0.5, 0.5), (1.9, 0.4, 0.4), (2.1, 0.6, 0.6))
     score = score_pair_rule(truth, [inside, outside], 0.01, "one-to-one")["exceeding"]
     assert (score.tp, score.fp) == (0, 1)   # only the one outside counts
+
+
+def test_a_detection_on_a_change_that_an_ambiguous_box_overlaps_is_a_match():
+    # A cup moved by less than its width: the new cup is added, the old one only partly gone
+    # (ambiguous), and their boxes overlap. The cluster on the new cup is the right answer.
+    truth = mosd.MosdPairTruth()
+    truth.exceeding.append(mosd.Box("new", (0.3, 0, 0), (1.3, 1, 1)))
+    truth.ambiguous.append(mosd.Box("old", (0, 0, 0), (1, 1, 1)))
+    on_both = Detection("exceeding", (0.8, 0.5, 0.5), (0.4, 0.1, 0.1), (1.2, 0.9, 0.9))
+    score = score_pair_rule(truth, [on_both], 0.01, "one-to-one")["exceeding"]
+    assert (score.tp, score.fp, score.fn) == (1, 0, 0)
 
 
 def test_captures_sort_by_series_and_number_and_pair_consecutively_both_ways(tmp_path):

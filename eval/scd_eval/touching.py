@@ -1,0 +1,34 @@
+"""How many groups of touching changed objects a pair holds: the most one-to-one matches any
+detector can make that reports connected change (objects whose changed surfaces touch, within
+one voxel, form one connected change and so one cluster, whose centre lies in one box)."""
+import itertools
+
+import numpy as np
+
+_NEIGHBOURS = [d for d in itertools.product((-1, 0, 1), repeat=3) if d != (0, 0, 0)]
+
+
+def connected_groups(pointsets, voxel_m):
+    """Number of groups of the point sets (each (N, 3), metres) whose voxels (edge voxel_m)
+    touch in the 26-neighbourhood, directly or through other sets."""
+    owners = {}
+    for i, pts in enumerate(pointsets):
+        pts = pts[np.all(np.isfinite(pts), axis=1)]
+        for key in set(map(tuple, np.floor(pts / voxel_m).astype(np.int64))):
+            owners.setdefault(key, set()).add(i)
+    parent = list(range(len(pointsets)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for key, objs in owners.items():
+        linked = set(objs)
+        for d in _NEIGHBOURS:
+            linked |= owners.get((key[0] + d[0], key[1] + d[1], key[2] + d[2]), set())
+        first, *rest = linked
+        for o in rest:
+            parent[root(o)] = root(first)
+    return len({root(i) for i in range(len(pointsets))})
