@@ -40,6 +40,7 @@ add_library(${PROJECT_NAME}
   src/cell.cpp
   src/cell_export.cpp
   src/clusters.cpp
+  src/compact_octree.cpp
   src/confined_path.cpp
   src/detection.cpp
   src/detection_config.cpp
@@ -114,6 +115,7 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
 
   core_add_gtest(scd_test_core
+    test/test_compact_octree.cpp
     test/test_confined_path.cpp
     test/test_octree_write_faults.cpp
     test/test_core_io.cpp

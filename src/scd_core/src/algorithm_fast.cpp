@@ -4,6 +4,8 @@
 // Comparison is O(N + M) node visits, clustering O(N * 26 * depths present). The tolerance ring
 // (only for cells the ratio test flags) is one descent per cell over integer key ranges from the
 // smallest node containing the grown cell: O(depth + (2k+1)^3) for a finest cell.
+// The walks are templates over the tree type: liboctomap's OcTree, or the CompactOcTree that
+// detect reads big maps into (compact_compare.h); both give the same cells.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -15,13 +17,19 @@
 #include "scd_core/algorithm.h"
 
 #include "clusters.h"
+#include "compact_compare.h"
 #include "region_compare.h"
 
 namespace spatial_change_detection
 {
 namespace
 {
-void countSubtree(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const EvidenceRule& rule,
+/// The node type of a tree (octomap::OcTreeNode, CompactOcTreeNode): the walks below run on both.
+template <class Tree>
+using NodeOf = typename Tree::NodeType;
+
+template <class Tree>
+void countSubtree(const Tree& tree, const NodeOf<Tree>* node, const EvidenceRule& rule,
                   OverlapCount* count)
 {
   if (!tree.nodeHasChildren(node))
@@ -38,10 +46,11 @@ void countSubtree(const octomap::OcTree& tree, const octomap::OcTreeNode* node, 
   }
 }
 
-OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query, const EvidenceRule& rule)
+template <class Tree>
+OverlapCount countUnder(const Tree& tree, const Cell& query, const EvidenceRule& rule)
 {
   OverlapCount count;
-  const octomap::OcTreeNode* node = tree.getRoot();
+  const NodeOf<Tree>* node = tree.getRoot();
   if (!node)
     return count;
   const octomap::OcTreeKey key = query.minKey();
@@ -60,7 +69,8 @@ OverlapCount countUnder(const octomap::OcTree& tree, const Cell& query, const Ev
 
 /// countUnder, continued from `node`: the node of `tree` at depth `node_depth` that covers
 /// `query` (or a coarser leaf covering it).
-OverlapCount countBelow(const octomap::OcTree& tree, const octomap::OcTreeNode* node, int node_depth,
+template <class Tree>
+OverlapCount countBelow(const Tree& tree, const NodeOf<Tree>* node, int node_depth,
                         const Cell& query, const EvidenceRule& rule)
 {
   OverlapCount count;
@@ -85,11 +95,12 @@ OverlapCount countBelow(const octomap::OcTree& tree, const octomap::OcTreeNode* 
  * counts are countUnder's, so the cells are the default composition's. Visits each node of
  * either tree at most once (plus the clip pieces' short descents).
  */
+template <class Tree>
 class JointWalk
 {
 public:
   /// region (optional): only leaves overlapping it are compared, whole (cut to clip alone).
-  JointWalk(const octomap::OcTree& tree, const octomap::OcTree& other, const BoundingBox* clip,
+  JointWalk(const Tree& tree, const Tree& other, const BoundingBox* clip,
             const EvidenceRule& rule, double ratio, const BoundingBox* region = nullptr)
     : tree_(tree), other_(other), clip_(clip), region_(region), rule_(rule), ratio_(ratio),
       resolution_(tree.getResolution())
@@ -121,7 +132,7 @@ public:
 
   /// The walk from `node` (on `cell`) down, with `peer` the node of `other` at depth `peer_depth`
   /// on or around the cube.
-  void visit(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  void visit(const NodeOf<Tree>* node, const NodeOf<Tree>* peer, int peer_depth, const Cell& cell)
   {
     if (!inClip(cell))
       return;
@@ -153,14 +164,14 @@ public:
 private:
 
   /// Whether a count of this one leaf of `other` ({1, 0}, {1, 1} or {0, 0}) can fail the ratio test.
-  bool leafMayContradict(const octomap::OcTreeNode* leaf) const
+  bool leafMayContradict(const NodeOf<Tree>* leaf) const
   {
     OverlapCount count;
     countSubtree(other_, leaf, rule_, &count);
     return contradicts(count, ratio_);
   }
 
-  void leaf(const octomap::OcTreeNode* node, const octomap::OcTreeNode* peer, int peer_depth, const Cell& cell)
+  void leaf(const NodeOf<Tree>* node, const NodeOf<Tree>* peer, int peer_depth, const Cell& cell)
   {
     Cell leaf = cell;
     leaf.occupied = tree_.isNodeOccupied(node);
@@ -178,14 +189,14 @@ private:
       check(piece, peer, peer_depth);
   }
 
-  void check(const Cell& cell, const octomap::OcTreeNode* peer, int peer_depth)
+  void check(const Cell& cell, const NodeOf<Tree>* peer, int peer_depth)
   {
     if (contradicts(countBelow(other_, peer, peer_depth, cell, rule_), ratio_))
       found_.push_back(cell);
   }
 
-  const octomap::OcTree& tree_;
-  const octomap::OcTree& other_;
+  const Tree& tree_;
+  const Tree& other_;
   const BoundingBox* clip_;
   const BoundingBox* region_;
   const EvidenceRule rule_;
@@ -200,8 +211,9 @@ private:
  * visited once instead of once per direction; from the first leaf (or clip boundary) down, each
  * walk goes on alone exactly as it would have from there.
  */
-void visitBoth(const octomap::OcTree& target, const octomap::OcTree& model, const octomap::OcTreeNode* a,
-               const octomap::OcTreeNode* b, const Cell& cell, JointWalk* exceeding, JointWalk* missing)
+template <class Tree>
+void visitBoth(const Tree& target, const Tree& model, const NodeOf<Tree>* a,
+               const NodeOf<Tree>* b, const Cell& cell, JointWalk<Tree>* exceeding, JointWalk<Tree>* missing)
 {
   if (!exceeding->inClip(cell) || !missing->inClip(cell) || !target.nodeHasChildren(a) || !model.nodeHasChildren(b))
   {
@@ -219,10 +231,11 @@ void visitBoth(const octomap::OcTree& target, const octomap::OcTree& model, cons
 }
 
 /// A pair of inner nodes (target, model) on one cube, below which visitBoth runs on its own.
+template <class Tree>
 struct BothTask
 {
-  const octomap::OcTreeNode* a;
-  const octomap::OcTreeNode* b;
+  const NodeOf<Tree>* a;
+  const NodeOf<Tree>* b;
   Cell cell;
 };
 
@@ -230,19 +243,20 @@ struct BothTask
 /// level by level (the maps of a site sit in a few octants, so a fixed cut depth would leave one
 /// task), down to depth 12 at most. What visitBoth would do on the way (a leaf, a clip boundary)
 /// is done here, in these walks.
-std::vector<BothTask> splitBoth(const octomap::OcTree& target, const octomap::OcTree& model, const Cell& root,
-                                std::size_t wanted, JointWalk* exceeding, JointWalk* missing)
+template <class Tree>
+std::vector<BothTask<Tree>> splitBoth(const Tree& target, const Tree& model, const Cell& root,
+                                std::size_t wanted, JointWalk<Tree>* exceeding, JointWalk<Tree>* missing)
 {
   constexpr int kMaxSplitDepth = 12;
-  std::vector<BothTask> tasks{ { target.getRoot(), model.getRoot(), root } };
+  std::vector<BothTask<Tree>> tasks{ { target.getRoot(), model.getRoot(), root } };
   bool expanded = true;
   while (expanded && tasks.size() < wanted)
   {
     expanded = false;
-    std::vector<BothTask> next;
-    for (const BothTask& task : tasks)
+    std::vector<BothTask<Tree>> next;
+    for (const BothTask<Tree>& task : tasks)
     {
-      const octomap::OcTreeNode *a = task.a, *b = task.b;
+      const NodeOf<Tree> *a = task.a, *b = task.b;
       const Cell& cell = task.cell;
       if (!exceeding->inClip(cell) || !missing->inClip(cell) || !target.nodeHasChildren(a) ||
           !model.nodeHasChildren(b))
@@ -307,7 +321,8 @@ bool inside(const KeyRange& inner, const KeyRange& outer)
  * `grown` but not `query`. Descends only into nodes that intersect `grown` and are not inside
  * `query` (their leaves all overlap the query), so it visits O(depth + ring voxels) nodes.
  */
-bool occupiedInRing(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const Cell& cell,
+template <class Tree>
+bool occupiedInRing(const Tree& tree, const NodeOf<Tree>* node, const Cell& cell,
                     const KeyRange& grown, const KeyRange& query)
 {
   const KeyRange range = rangeOf(cell);
@@ -324,9 +339,10 @@ bool occupiedInRing(const octomap::OcTree& tree, const octomap::OcTreeNode* node
   return false;
 }
 
-bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_voxels)
+template <class Tree>
+bool occupiedInRing(const Tree& tree, const Cell& query, int ring_voxels)
 {
-  const octomap::OcTreeNode* root = tree.getRoot();
+  const NodeOf<Tree>* root = tree.getRoot();
   if (!root)
     return false;
   const KeyRange cell = rangeOf(query);
@@ -341,7 +357,7 @@ bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_vox
   // never answer.
   Cell start;
   start.depth = 0;
-  const octomap::OcTreeNode* node = root;
+  const NodeOf<Tree>* node = root;
   while (start.depth < kMaxDepth)
   {
     const int shift = kMaxDepth - 1 - start.depth;
@@ -363,6 +379,65 @@ bool occupiedInRing(const octomap::OcTree& tree, const Cell& query, int ring_vox
     start = start.child(pos);
   }
   return occupiedInRing(tree, node, start, grown, cell);
+}
+
+/// Every walk's cells in one sorted list: the same list one walk over the whole tree finds.
+template <class Tree>
+std::vector<Cell> gather(JointWalk<Tree>* first, std::vector<JointWalk<Tree>>* rest)
+{
+  std::vector<Cell> all = first->take();
+  for (JointWalk<Tree>& walk : *rest)
+  {
+    std::vector<Cell> part = walk.take();
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+/// ratioContradictedBoth on `num_threads` (>= 1) threads, for either tree type.
+template <class Tree>
+void walkBoth(const Tree& model, const Tree& target, const BoundingBox* clip, const EvidenceRule& rule,
+              double exceeding_ratio, double missing_ratio, int num_threads, std::vector<Cell>* exceeding,
+              std::vector<Cell>* missing)
+{
+  JointWalk exceeding_walk(target, model, clip, rule, exceeding_ratio);
+  JointWalk missing_walk(model, target, clip, rule, missing_ratio);
+  if (!(target.getRoot() && model.getRoot()))
+    return;
+  Cell root;
+  root.depth = 0;
+  if (num_threads == 1)
+  {
+    visitBoth(target, model, target.getRoot(), model.getRoot(), root, &exceeding_walk, &missing_walk);
+    *exceeding = exceeding_walk.take();
+    *missing = missing_walk.take();
+    return;
+  }
+  // Several tasks per thread, so one big subtree (a rack row, a wall) does not leave the others idle.
+  const std::vector<BothTask<Tree>> tasks =
+      splitBoth(target, model, root, 16 * static_cast<std::size_t>(num_threads), &exceeding_walk, &missing_walk);
+  std::vector<JointWalk<Tree>> exceeding_walks, missing_walks;
+  exceeding_walks.reserve(num_threads);
+  missing_walks.reserve(num_threads);
+  for (int i = 0; i < num_threads; ++i)
+  {
+    exceeding_walks.emplace_back(target, model, clip, rule, exceeding_ratio);
+    missing_walks.emplace_back(model, target, clip, rule, missing_ratio);
+  }
+  std::atomic<std::size_t> next{ 0 };
+  auto work = [&](int t) {
+    for (std::size_t i = next++; i < tasks.size(); i = next++)
+      visitBoth(target, model, tasks[i].a, tasks[i].b, tasks[i].cell, &exceeding_walks[t], &missing_walks[t]);
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < num_threads; ++t)
+    threads.emplace_back(work, t);
+  work(0);
+  for (std::thread& thread : threads)
+    thread.join();
+  *exceeding = gather(&exceeding_walk, &exceeding_walks);
+  *missing = gather(&missing_walk, &missing_walks);
 }
 
 class FastAlgorithm : public DetectionAlgorithm
@@ -392,43 +467,7 @@ public:
                              const EvidenceRule& rule, double exceeding_ratio, double missing_ratio,
                              std::vector<Cell>* exceeding, std::vector<Cell>* missing) const override
   {
-    JointWalk exceeding_walk(target, model, clip, rule, exceeding_ratio);
-    JointWalk missing_walk(model, target, clip, rule, missing_ratio);
-    if (!(target.getRoot() && model.getRoot()))
-      return;
-    Cell root;
-    root.depth = 0;
-    if (num_threads_ == 1)
-    {
-      visitBoth(target, model, target.getRoot(), model.getRoot(), root, &exceeding_walk, &missing_walk);
-      *exceeding = exceeding_walk.take();
-      *missing = missing_walk.take();
-      return;
-    }
-    // Several tasks per thread, so one big subtree (a rack row, a wall) does not leave the others idle.
-    const std::vector<BothTask> tasks =
-        splitBoth(target, model, root, 16 * static_cast<std::size_t>(num_threads_), &exceeding_walk, &missing_walk);
-    std::vector<JointWalk> exceeding_walks, missing_walks;
-    exceeding_walks.reserve(num_threads_);
-    missing_walks.reserve(num_threads_);
-    for (int i = 0; i < num_threads_; ++i)
-    {
-      exceeding_walks.emplace_back(target, model, clip, rule, exceeding_ratio);
-      missing_walks.emplace_back(model, target, clip, rule, missing_ratio);
-    }
-    std::atomic<std::size_t> next{ 0 };
-    auto work = [&](int t) {
-      for (std::size_t i = next++; i < tasks.size(); i = next++)
-        visitBoth(target, model, tasks[i].a, tasks[i].b, tasks[i].cell, &exceeding_walks[t], &missing_walks[t]);
-    };
-    std::vector<std::thread> threads;
-    for (int t = 1; t < num_threads_; ++t)
-      threads.emplace_back(work, t);
-    work(0);
-    for (std::thread& thread : threads)
-      thread.join();
-    *exceeding = gather(&exceeding_walk, &exceeding_walks);
-    *missing = gather(&missing_walk, &missing_walks);
+    walkBoth(model, target, clip, rule, exceeding_ratio, missing_ratio, num_threads_, exceeding, missing);
   }
 
   std::vector<bool> occupiedNearby(const std::vector<Cell>& queries, const octomap::OcTree& other,
@@ -461,19 +500,6 @@ public:
   }
 
 private:
-  /// Every walk's cells in one sorted list: the same list one walk over the whole tree finds.
-  static std::vector<Cell> gather(JointWalk* first, std::vector<JointWalk>* rest)
-  {
-    std::vector<Cell> all = first->take();
-    for (JointWalk& walk : *rest)
-    {
-      std::vector<Cell> part = walk.take();
-      all.insert(all.end(), part.begin(), part.end());
-    }
-    std::sort(all.begin(), all.end());
-    return all;
-  }
-
   int num_threads_;
 };
 }  // namespace
@@ -483,6 +509,21 @@ std::vector<Cell> ratioContradictedNear(const octomap::OcTree& tree, const octom
                                         double ratio)
 {
   return JointWalk(tree, other, clip, rule, ratio, &region).run();
+}
+
+void compactRatioContradictedBoth(const CompactOcTree& model, const CompactOcTree& target, const BoundingBox* clip,
+                                  const EvidenceRule& rule, double exceeding_ratio, double missing_ratio,
+                                  int num_threads, std::vector<Cell>* exceeding, std::vector<Cell>* missing)
+{
+  walkBoth(model, target, clip, rule, exceeding_ratio, missing_ratio, std::max(1, num_threads), exceeding, missing);
+}
+
+std::vector<bool> compactOccupiedNearby(const std::vector<Cell>& queries, const CompactOcTree& other, int ring_voxels)
+{
+  std::vector<bool> nearby(queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    nearby[i] = occupiedInRing(other, queries[i], ring_voxels);
+  return nearby;
 }
 
 std::unique_ptr<DetectionAlgorithm> makeFastAlgorithm(int num_threads)

@@ -42,14 +42,16 @@ Cluster makeCluster(Kind kind, std::vector<Cell> cells, double resolution)
 
 namespace
 {
-bool occupiedAt(const octomap::OcTree& tree, double x, double y, double z)
+template <class Tree>
+bool occupiedAt(const Tree& tree, double x, double y, double z)
 {
-  const octomap::OcTreeNode* node = tree.search(x, y, z);
+  const auto* node = tree.search(x, y, z);
   return node && tree.isNodeOccupied(node);
 }
 
 /// The centre z of the support voxel below (x, y, from z downwards), or NaN if none is reached.
-double supportBelow(const octomap::OcTree& own, const octomap::OcTree& other, double x, double y, double z,
+template <class Tree>
+double supportBelow(const Tree& own, const Tree& other, double x, double y, double z,
                     double resolution, int max_steps)
 {
   for (int step = 0; step < max_steps; ++step, z -= resolution)
@@ -214,10 +216,9 @@ std::vector<std::vector<std::size_t>> groups(std::size_t n, UnionFind* sets)
   }
   return out;
 }
-}  // namespace
-
-void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
-                     int max_steps)
+/// setExtentCenter for either tree type (OcTree, CompactOcTree).
+template <class Tree>
+void extentCenterIn(Cluster* cluster, double resolution, const Tree* own, const Tree* other, int max_steps)
 {
   for (int i = 0; i < 3; ++i)
     cluster->center[i] = 0.5 * (cluster->min[i] + cluster->max[i]);
@@ -245,6 +246,20 @@ void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree*
   const double support_centre = bottom - 0.5 * resolution - best->first * resolution;
   const double top_centre = cluster->max[2] - 0.5 * resolution;
   cluster->center[2] = 0.5 * (support_centre + top_centre);
+}
+
+}  // namespace
+
+void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
+                     int max_steps)
+{
+  extentCenterIn(cluster, resolution, own, other, max_steps);
+}
+
+void setExtentCenter(Cluster* cluster, double resolution, const CompactOcTree* own, const CompactOcTree* other,
+                     int max_steps)
+{
+  extentCenterIn(cluster, resolution, own, other, max_steps);
 }
 
 bool bigEnough(const Cluster& cluster, double resolution, const DetectionConfig& config)

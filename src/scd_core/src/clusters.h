@@ -8,6 +8,7 @@
 #include <octomap/OcTree.h>
 
 #include "scd_core/algorithm.h"
+#include "scd_core/compact_octree.h"
 #include "scd_core/detection_config.h"
 #include "scd_core/types.h"
 
@@ -41,6 +42,13 @@ void clusterAndFilter(const DetectionAlgorithm& algorithm, Kind kind, const std:
  */
 void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
                      int max_steps);
+void setExtentCenter(Cluster* cluster, double resolution, const CompactOcTree* own, const CompactOcTree* other,
+                     int max_steps);
+/// Regions mode (no trees): the middle of the bounds.
+inline void setExtentCenter(Cluster* cluster, double resolution, std::nullptr_t, std::nullptr_t, int max_steps)
+{
+  setExtentCenter(cluster, resolution, static_cast<const octomap::OcTree*>(nullptr), nullptr, max_steps);
+}
 
 /// Exceeding first, then missing; by volume (largest first), then centre x, y, z, then region id.
 void sortClusters(std::vector<Cluster>* clusters);

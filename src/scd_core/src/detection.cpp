@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "clusters.h"
+#include "compact_compare.h"
 
 namespace spatial_change_detection
 {
@@ -20,7 +21,8 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::string checkResolutions(const octomap::OcTree& model, const octomap::OcTree& target)
+template <class Tree>
+std::string checkResolutions(const Tree& model, const Tree& target)
 {
   const double a = model.getResolution(), b = target.getResolution();
   if (std::abs(a - b) <= 1e-9 * std::max(a, b))
@@ -43,16 +45,47 @@ int toleranceVoxels(double tolerance_m, double resolution)
   return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
 }
 
+// The tree-specific steps of compareTrees: DetectionAlgorithm's on liboctomap trees, the fast
+// walks on compact ones (detectOctreeChanges(CompactOcTree) accepts only `fast`).
+std::vector<bool> occupiedNearbyIn(const DetectionAlgorithm& algorithm, const std::vector<Cell>& cells,
+                                   const octomap::OcTree& other, int ring)
+{
+  return algorithm.occupiedNearby(cells, other, ring);
+}
+
+std::vector<bool> occupiedNearbyIn(const DetectionAlgorithm& /*fast*/, const std::vector<Cell>& cells,
+                                   const CompactOcTree& other, int ring)
+{
+  return compactOccupiedNearby(cells, other, ring);
+}
+
+void ratioContradictedBothIn(const DetectionAlgorithm& algorithm, const octomap::OcTree& model,
+                             const octomap::OcTree& target, const BoundingBox* clip, const DetectionConfig& config,
+                             std::vector<Cell>* exceeding, std::vector<Cell>* missing)
+{
+  algorithm.ratioContradictedBoth(model, target, clip, evidenceRule(config), config.exceeding_ratio,
+                                  config.missing_ratio, exceeding, missing);
+}
+
+void ratioContradictedBothIn(const DetectionAlgorithm& /*fast*/, const CompactOcTree& model,
+                             const CompactOcTree& target, const BoundingBox* clip, const DetectionConfig& config,
+                             std::vector<Cell>* exceeding, std::vector<Cell>* missing)
+{
+  compactRatioContradictedBoth(model, target, clip, evidenceRule(config), config.exceeding_ratio,
+                               config.missing_ratio, config.num_threads, exceeding, missing);
+}
+
 /// The cells of `inconsistent` (occupied cells of one tree that the ratio test flags against
 /// `other`) with no occupied leaf of `other` within the tolerance ring.
+template <class Tree>
 std::vector<Cell> outsideTolerance(const DetectionAlgorithm& algorithm, std::vector<Cell> inconsistent,
-                                   const octomap::OcTree& other, const DetectionConfig& config)
+                                   const Tree& other, const DetectionConfig& config)
 {
   // The ring only for the few cells the ratio test flags (most occupied cells agree).
   const int ring = toleranceVoxels(config.tolerance_m, other.getResolution());
   if (ring == 0)
     return inconsistent;
-  const std::vector<bool> nearby = algorithm.occupiedNearby(inconsistent, other, ring);
+  const std::vector<bool> nearby = occupiedNearbyIn(algorithm, inconsistent, other, ring);
   std::vector<Cell> kept;
   for (std::size_t i = 0; i < inconsistent.size(); ++i)
     if (!nearby[i])
@@ -164,8 +197,33 @@ std::string validateRegion(const Region& region)
   return "";
 }
 
-DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
-                                    const DetectionConfig& config)
+namespace
+{
+/// Registration's resampled target (liboctomap trees only: detectOctreeChanges(CompactOcTree)
+/// refuses registration).
+std::unique_ptr<octomap::OcTree> registeredTarget(const octomap::OcTree& model, const octomap::OcTree& target,
+                                                  const BoundingBox* clip, const DetectionConfig& config,
+                                                  DetectionResult* result)
+{
+  std::unique_ptr<octomap::OcTree> aligned;
+  // Registered on the surroundings of the compared space too (shelves, posts just outside it).
+  const BoundingBox region = resampleRegion(target, clip, config);
+  result->registration =
+      estimateRegistration(model, target, clip ? &region : nullptr, evidenceRule(config), config.registration_max_shift_m);
+  if (result->registration.applied)
+    aligned = resampleTree(target, result->registration.target_to_model, region);
+  return aligned;
+}
+
+std::unique_ptr<CompactOcTree> registeredTarget(const CompactOcTree&, const CompactOcTree&, const BoundingBox*,
+                                                const DetectionConfig&, DetectionResult*)
+{
+  return nullptr;  // not reached: refused before
+}
+
+/// detectOctreeChanges on either tree type.
+template <class Tree>
+DetectionResult compareTrees(const Tree& model, const Tree& target, const DetectionConfig& config)
 {
   const Clock::time_point start = Clock::now();
   DetectionResult result;
@@ -177,22 +235,14 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
   const auto algorithm = makeAlgorithm(config.algorithm, config.num_threads);
   const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
   // Registration is a shared pre-step: both algorithms compare the same (resampled) target.
-  std::unique_ptr<octomap::OcTree> aligned;
+  std::unique_ptr<Tree> aligned;
   if (config.registration_max_shift_m > 0.0)
-  {
-    // Registered on the surroundings of the compared space too (shelves, posts just outside it).
-    const BoundingBox region = resampleRegion(target, clip, config);
-    result.registration =
-        estimateRegistration(model, target, clip ? &region : nullptr, evidenceRule(config), config.registration_max_shift_m);
-    if (result.registration.applied)
-      aligned = resampleTree(target, result.registration.target_to_model, region);
-  }
-  const octomap::OcTree& compared = aligned ? *aligned : target;
+    aligned = registeredTarget(model, target, clip, config, &result);
+  const Tree& compared = aligned ? *aligned : target;
   // Occupied cells (cut to the searchable box) that the other tree contradicts: the ratio test
   // over the overlapping leaves, then no occupied leaf within the tolerance ring.
   std::vector<Cell> exceeding, missing;
-  algorithm->ratioContradictedBoth(model, compared, clip, evidenceRule(config), config.exceeding_ratio,
-                                   config.missing_ratio, &exceeding, &missing);
+  ratioContradictedBothIn(*algorithm, model, compared, clip, config, &exceeding, &missing);
   exceeding = outsideTolerance(*algorithm, std::move(exceeding), model, config);
   missing = outsideTolerance(*algorithm, std::move(missing), compared, config);
   if (!config.viewpoints_m.empty())
@@ -223,6 +273,27 @@ DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap:
   result.timing.cluster_s = secondsSince(cluster_start);
   result.timing.total_s = secondsSince(start);
   return result;
+}
+
+}  // namespace
+
+DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
+                                    const DetectionConfig& config)
+{
+  return compareTrees(model, target, config);
+}
+
+DetectionResult detectOctreeChanges(const CompactOcTree& model, const CompactOcTree& target,
+                                    const DetectionConfig& config)
+{
+  if (config.algorithm != Algorithm::Fast || config.registration_max_shift_m > 0.0)
+  {
+    DetectionResult result;
+    result.error = "compact trees are compared by the fast algorithm without registration only "
+                   "(thesis and registration_max_shift_m > 0 need octomap::OcTree)";
+    return result;
+  }
+  return compareTrees(model, target, config);
 }
 
 DetectionResult detectRegionChanges(const std::vector<Region>& regions, const octomap::OcTree& target,

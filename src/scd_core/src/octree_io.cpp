@@ -1,5 +1,7 @@
 #include "scd_core/octree_io.h"
 
+#include "octree_body.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -141,14 +143,6 @@ std::unique_ptr<octomap::AbstractOcTree> createEmptyTree(const std::string& id, 
   return tree;
 }
 
-/// A binary body of one record with every child unknown: the root alone. The binary format keeps
-/// no state for the root itself (liboctomap reads it back as log-odds 0, "occupied", one leaf
-/// 2^16 voxels wide), so such a body means that nothing is known.
-bool isBareRootBinary(const char* data, std::size_t size)
-{
-  return size == 2 && data[0] == 0 && data[1] == 0;
-}
-
 struct FileHeader
 {
   bool binary = false;
@@ -188,6 +182,42 @@ bool readHeader(std::istream& in, FileHeader* header, std::string* error)
   return false;
 }
 }  // namespace
+
+/// A binary body of one record with every child unknown: the root alone. The binary format keeps
+/// no state for the root itself (liboctomap reads it back as log-odds 0, "occupied", one leaf
+/// 2^16 voxels wide), so such a body means that nothing is known.
+bool isBareRootBinary(const char* data, std::size_t size)
+{
+  return size == 2 && data[0] == 0 && data[1] == 0;
+}
+
+bool checkTreeBody(const std::string& id, double resolution, bool binary, const char* data, std::size_t size,
+                   std::string* error)
+{
+  return createEmptyTree(id, resolution, error) && validateBody(id, binary, data, size, error);
+}
+
+bool readOctreeFileBody(const std::string& path, OctreeFileBody* out, std::string* error)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    setError(error, "cannot open '" + path + "'");
+    return false;
+  }
+  FileHeader header;
+  std::string reason;
+  if (!readHeader(in, &header, &reason))
+  {
+    setError(error, path + ": " + reason);
+    return false;
+  }
+  out->binary = header.binary;
+  out->id = header.id;
+  out->resolution = header.resolution;
+  out->data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return true;
+}
 
 std::unique_ptr<octomap::AbstractOcTree> decodeTree(const std::string& id, double resolution, bool binary,
                                                     const char* data, std::size_t size, std::string* error)
@@ -261,21 +291,11 @@ std::unique_ptr<octomap::OcTree> toOcTree(std::unique_ptr<octomap::AbstractOcTre
 
 std::unique_ptr<octomap::OcTree> readOcTreeFile(const std::string& path, std::string* error)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    setError(error, "cannot open '" + path + "'");
+  OctreeFileBody body;
+  if (!readOctreeFileBody(path, &body, error))
     return nullptr;
-  }
-  FileHeader header;
   std::string reason;
-  if (!readHeader(in, &header, &reason))
-  {
-    setError(error, path + ": " + reason);
-    return nullptr;
-  }
-  const std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto tree = decodeTree(header.id, header.resolution, header.binary, body.data(), body.size(), &reason);
+  auto tree = decodeTree(body.id, body.resolution, body.binary, body.data.data(), body.data.size(), &reason);
   auto octree = toOcTree(std::move(tree), nullptr);
   if (!octree)
     setError(error, path + ": " + reason);

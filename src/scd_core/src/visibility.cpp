@@ -7,9 +7,10 @@ namespace spatial_change_detection
 {
 namespace
 {
-bool blocks(const octomap::OcTree& tree, const octomap::OcTreeKey& key, const EvidenceRule& rule)
+template <class Tree>
+bool blocks(const Tree& tree, const octomap::OcTreeKey& key, const EvidenceRule& rule)
 {
-  const octomap::OcTreeNode* node = tree.search(key);
+  const auto* node = tree.search(key);
   return node && rule.classify(tree.isNodeOccupied(node), node->getLogOdds()) == Evidence::Occupied;
 }
 
@@ -27,7 +28,8 @@ long voxelsOutside(const Cell& cell, const octomap::OcTreeKey& key)
   return d;
 }
 
-bool seenFrom(const octomap::OcTree& tree, const octomap::point3d& origin, const Cell& cell, const EvidenceRule& rule,
+template <class Tree>
+bool seenFrom(const Tree& tree, const octomap::point3d& origin, const Cell& cell, const EvidenceRule& rule,
               octomap::KeyRay* ray)
 {
   const Vec3 c = cell.box(tree.getResolution()).center();
@@ -39,10 +41,11 @@ bool seenFrom(const octomap::OcTree& tree, const octomap::point3d& origin, const
       return false;
   return true;
 }
-}  // namespace
 
-std::vector<Cell> visibleCells(std::vector<Cell> cells, const octomap::OcTree& tree,
-                               const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule)
+/// visibleCells for either tree type (OcTree, CompactOcTree).
+template <class Tree>
+std::vector<Cell> visibleIn(std::vector<Cell> cells, const Tree& tree,
+                            const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule)
 {
   std::vector<octomap::point3d> origins;
   octomap::OcTreeKey unused;
@@ -65,6 +68,20 @@ std::vector<Cell> visibleCells(std::vector<Cell> cells, const octomap::OcTree& t
       kept.push_back(std::move(cell));
   }
   return kept;
+}
+
+}  // namespace
+
+std::vector<Cell> visibleCells(std::vector<Cell> cells, const octomap::OcTree& tree,
+                               const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule)
+{
+  return visibleIn(std::move(cells), tree, viewpoints, rule);
+}
+
+std::vector<Cell> visibleCells(std::vector<Cell> cells, const CompactOcTree& tree,
+                               const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule)
+{
+  return visibleIn(std::move(cells), tree, viewpoints, rule);
 }
 
 }  // namespace spatial_change_detection

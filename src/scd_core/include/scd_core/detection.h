@@ -11,6 +11,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "scd_core/compact_octree.h"
 #include "scd_core/detection_config.h"
 #include "scd_core/types.h"
 
@@ -23,6 +24,14 @@ namespace spatial_change_detection
  * to it. Both trees must have the same resolution (error otherwise); empty trees give nothing.
  */
 DetectionResult detectOctreeChanges(const octomap::OcTree& model, const octomap::OcTree& target,
+                                    const DetectionConfig& config);
+
+/**
+ * Mode 1 on compact trees (a fifth of the memory; readCompactOcTreeFile, CompactOcTree(OcTree)):
+ * the same result as on the OcTrees they hold. Only the `fast` algorithm and no registration
+ * (registration_max_shift_m 0): otherwise result.error says so.
+ */
+DetectionResult detectOctreeChanges(const CompactOcTree& model, const CompactOcTree& target,
                                     const DetectionConfig& config);
 
 /**

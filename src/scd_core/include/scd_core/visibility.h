@@ -11,6 +11,7 @@
 #include <octomap/OcTree.h>
 
 #include "scd_core/cell.h"
+#include "scd_core/compact_octree.h"
 
 namespace spatial_change_detection
 {
@@ -27,6 +28,9 @@ constexpr int kVisibilityNearVoxels = 2;
  * skipped; with no usable viewpoint every cell is kept.
  */
 std::vector<Cell> visibleCells(std::vector<Cell> cells, const octomap::OcTree& tree,
+                               const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule);
+/// The same on a compact tree: the same cells as on the OcTree it was read from.
+std::vector<Cell> visibleCells(std::vector<Cell> cells, const CompactOcTree& tree,
                                const std::vector<std::array<double, 3>>& viewpoints, const EvidenceRule& rule);
 
 }  // namespace spatial_change_detection

@@ -8,6 +8,7 @@
 
 #include "result_json.h"
 #include "scd_core/cell_export.h"
+#include "scd_core/compact_octree.h"
 #include "scd_core/octree_io.h"
 #include "scd_core/regions_io.h"
 
@@ -20,8 +21,20 @@ using Clock = std::chrono::steady_clock;
 struct Inputs
 {
   std::unique_ptr<octomap::OcTree> model, target;
+  /// Octree mode with `fast` and no registration: the trees as compact trees (model, target
+  /// above stay null), a fifth of liboctomap's memory at the same result.
+  std::unique_ptr<CompactOcTree> compact_model, compact_target;
   RegionSet regions;
 };
+
+bool loadTree(const std::string& path, std::unique_ptr<CompactOcTree>* tree, std::ostream& err)
+{
+  std::string error;
+  *tree = readCompactOcTreeFile(path, &error);
+  if (!*tree)
+    err << "detect: " << error << "\n";
+  return static_cast<bool>(*tree);
+}
 
 bool loadTree(const std::string& path, std::unique_ptr<octomap::OcTree>* tree, std::ostream& err)
 {
@@ -85,6 +98,8 @@ bool loadInputs(const CliOptions& o, RunReport* report, Inputs* in, std::ostream
     return false;
   if (!o.regions_path.empty())
     return loadTree(o.target_path.empty() ? o.model_path : o.target_path, &in->target, err);
+  if (o.config.algorithm == Algorithm::Fast && !(o.config.registration_max_shift_m > 0.0))
+    return loadTree(o.model_path, &in->compact_model, err) && loadTree(o.target_path, &in->compact_target, err);
   return loadTree(o.model_path, &in->model, err) && loadTree(o.target_path, &in->target, err);
 }
 
@@ -133,11 +148,14 @@ int runDetect(const CliOptions& o, std::ostream& err)
   if (!loadInputs(o, &report, &in, err))
     return 1;
   report.load_s = std::chrono::duration<double>(Clock::now() - start).count();
-  report.resolution_m = in.target->getResolution();
+  report.resolution_m = in.compact_target ? in.compact_target->getResolution() : in.target->getResolution();
   for (int i = 0; i < o.repeat; ++i)
   {
-    report.result = in.model ? detectOctreeChanges(*in.model, *in.target, report.config) :
-                               detectRegionChanges(in.regions.regions, *in.target, report.config);
+    if (in.compact_model)
+      report.result = detectOctreeChanges(*in.compact_model, *in.compact_target, report.config);
+    else
+      report.result = in.model ? detectOctreeChanges(*in.model, *in.target, report.config) :
+                                 detectRegionChanges(in.regions.regions, *in.target, report.config);
     if (!report.result.ok())
     {
       err << "detect: " << report.result.error << "\n";
