@@ -84,6 +84,11 @@ def bench_racks(workdir):
         row = {"racks": n, "fast_s": fast["timing"]["median_total_s"], "fast_rss": fast_rss, "stats": stats,
                "load_s": fast["timing"]["load_s"], "size_mb": os.path.getsize(model) / 1e6,
                "match": match(fast, changes, RESOLUTION_M)}
+        # The same comparison on liboctomap's own trees, once: its memory beside ours, and the same clusters.
+        print("run_detector: %d racks: fast on liboctomap trees" % n, flush=True)
+        octo, octo_rss = detect(model, target, "fast", 1, os.path.join(out, "octomap.json"), ["--trees", "octomap"])
+        row.update(octomap_rss=octo_rss, octomap_s=octo["timing"]["median_total_s"],
+                   octomap_load_s=octo["timing"]["load_s"], octomap_same=octo["clusters"] == fast["clusters"])
         predicted = None if thesis_prev is None else thesis_prev[1] * (n / thesis_prev[0]) ** 2
         if predicted is None or predicted <= THESIS_BUDGET_S:
             print("run_detector: %d racks: thesis" % n, flush=True)
@@ -136,17 +141,24 @@ def growth(rows):
 
 def memory_section(rows):
     lines = ["", "## Memory per m^2 of rack face", "",
-             "Rack face = the aisle side of each rack, 1.2 x 2.0 m. liboctomap = `OcTree::memoryUsage()` of the "
-             "model tree (what liboctomap holds for this map); file = the model's .bt; ours = peak RSS of the whole "
-             "`detect` process per m^2 (model and target trees loaded, plus the comparison).", "",
-             "| racks | rack face [m^2] | tree nodes | liboctomap tree [MiB] | liboctomap [KiB/m^2] | .bt [KiB/m^2] "
-             "| ours: detect peak RSS [MiB] | ours [KiB/m^2] | load both trees [s] |", "|---|---|---|---|---|---|---|---|---|"]
+             "Rack face = the aisle side of each rack, 1.2 x 2.0 m. One tree: liboctomap = `OcTree::memoryUsage()` of "
+             "the model tree (its own count: 16 bytes a node, 64 per inner node; the heap takes ~1.7x that in malloc "
+             "chunks), ours = `CompactOcTree::memoryUsage()` of the same tree (9 bytes a node: what `detect` holds, "
+             "`--trees compact`, the default); .bt = the model's file. Whole `detect` process (model and target loaded, "
+             "plus the comparison): peak RSS with liboctomap's trees (`--trees octomap`, one run) and with ours; the "
+             "clusters of both are compared.", "",
+             "| racks | rack face [m^2] | tree nodes | liboctomap tree [MiB] | liboctomap [KiB/m^2] | ours: compact tree "
+             "[MiB] | ours [KiB/m^2] | .bt [KiB/m^2] | detect peak RSS, liboctomap trees [MiB] | detect peak RSS, ours "
+             "[MiB] | ours, peak [KiB/m^2] | load both trees, liboctomap / ours [s] | same clusters |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         face = row["stats"]["rack_face_m2"]
         mem = row["stats"]["memory_usage_bytes"]
-        lines.append("| %d | %.0f | %d | %.0f | %.0f | %.1f | %.0f | %.0f | %.1f |" % (
-            row["racks"], face, row["stats"]["nodes"], mem / 2 ** 20, mem / 1024 / face, row["size_mb"] * 1e6 / 1024 / face,
-            row["fast_rss"], row["fast_rss"] * 1024 / face, row["load_s"]))
+        compact = row["stats"]["compact_bytes"]
+        lines.append("| %d | %.0f | %d | %.0f | %.0f | %.0f | %.0f | %.1f | %.0f | %.0f | %.0f | %.1f / %.1f | %s |" % (
+            row["racks"], face, row["stats"]["nodes"], mem / 2 ** 20, mem / 1024 / face, compact / 2 ** 20,
+            compact / 1024 / face, row["size_mb"] * 1e6 / 1024 / face, row["octomap_rss"], row["fast_rss"],
+            row["fast_rss"] * 1024 / face, row["octomap_load_s"], row["load_s"], "yes" if row["octomap_same"] else "NO"))
     return lines
 
 
@@ -168,7 +180,8 @@ def markdown(rows, one_box, real):
                  platform.processor() or platform.machine(), os.cpu_count(), platform.platform()),
              "Cycle = compare + cluster + volume filter, as timed inside `detect` (file loading excluded); "
              "median of %d runs for `fast` (%d from 256 racks on), of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
-             "whole `detect` process (trees loaded + detection)." % (FAST_REPEAT, FAST_REPEAT_BIG),
+             "whole `detect` process (trees loaded + detection); `fast` holds the trees compact (`--trees compact`, "
+             "the default), `thesis` as liboctomap trees." % (FAST_REPEAT, FAST_REPEAT_BIG),
              "Detection parameters: the `detect` defaults (robust: tolerance_m 0.04, free_max_probability 0.45, "
              "occupied_min_probability 0.6, missing_ratio 0.05; see the package README).",
              "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) in rows of 64 along aisles (2 m row pitch), 2 cm voxels, known "

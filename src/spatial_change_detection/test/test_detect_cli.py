@@ -156,3 +156,17 @@ def test_profile_flag_sets_the_fixed_camera_tolerance_and_unknown_profiles_are_r
                "--json", out).returncode == 2
     assert run("--model", moved_box[0], "--target", moved_box[1], "--min-cells", "ten",
                "--json", out).returncode == 2
+
+
+def test_compact_and_liboctomap_trees_give_the_same_report(tmp_path, moved_box):
+    reports = {}
+    for trees in ("compact", "octomap"):
+        out = tmp_path / ("%s.json" % trees)
+        result = run("--model", moved_box[0], "--target", moved_box[1], "--trees", trees,
+                     "--viewpoint", "1.0,1.0,1.9", "--json", out)
+        assert result.returncode == 0, result.stderr
+        reports[trees] = json.loads(out.read_text())
+    assert reports["compact"]["counts"] == {"exceeding": 1, "missing": 1}
+    assert reports["compact"]["clusters"] == reports["octomap"]["clusters"]
+    bad = run("--model", moved_box[0], "--target", moved_box[1], "--trees", "pointer", "--json", tmp_path / "x.json")
+    assert bad.returncode == 2 and "--trees needs compact or octomap" in bad.stderr

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "scd_core/compact_octree.h"
 #include "scd_core/octree_io.h"
 #include "synthetic_scene.h"
 
@@ -49,14 +50,18 @@ bool save(const octomap::OcTree& tree, const std::string& path)
   return error.empty();
 }
 
-/// liboctomap's own figures for a tree: what it holds in memory, for memory per m^2 of rack face.
+/// liboctomap's own figures for a tree (what it holds in memory) and the compact tree's, for memory
+/// per m^2 of rack face.
 void writeStats(const std::string& path, const octomap::OcTree& tree, int racks)
 {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f)
     return;
-  std::fprintf(f, "{\"memory_usage_bytes\": %zu, \"nodes\": %zu, \"leaves\": %zu, \"rack_face_m2\": %.3f}\n",
-               tree.memoryUsage(), tree.size(), tree.getNumLeafNodes(), racks * 1.2 * 2.0);
+  std::fprintf(f,
+               "{\"memory_usage_bytes\": %zu, \"compact_bytes\": %zu, \"nodes\": %zu, \"leaves\": %zu, "
+               "\"rack_face_m2\": %.3f}\n",
+               tree.memoryUsage(), scd::CompactOcTree(tree).memoryUsage(), tree.size(), tree.getNumLeafNodes(),
+               racks * 1.2 * 2.0);
   std::fclose(f);
 }
 

@@ -122,6 +122,14 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     *error = "--threads needs an integer >= 1, got '" + value + "'";
     return false;
   }
+  if (flag == "--trees")
+  {
+    o->compact_trees = value == "compact";
+    if (value == "compact" || value == "octomap")
+      return true;
+    *error = "--trees needs compact or octomap, got '" + value + "'";
+    return false;
+  }
   if (flag == "--repeat")
   {
     o->repeat = std::atoi(value.c_str());
@@ -181,7 +189,7 @@ std::string cliUsage()
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
          "              [--viewpoint X,Y,Z ...]\n"
          "              [--center extent|cells] [--algorithm fast|thesis] [--threads 2] [--repeat 1]\n"
-         "              [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
+         "              [--trees compact|octomap] [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
          "volume, off by default); --min-extent (largest side), --min-width (second-largest side) in m and\n"
@@ -195,6 +203,8 @@ std::string cliUsage()
          "tree that calls it free had a line of sight to it (a static camera: give its position).\n"
          "later flags override single values. --threads: of the comparison walk (same result for any).\n"
          "--repeat N reports the median cycle time.\n"
+         "--trees: octree mode holds the trees compact (default; about a fifth of liboctomap's memory,\n"
+         "same result; fast without registration only) or as liboctomap OcTrees (octomap).\n"
          "--frame: the frame of the octree files (they carry none); default: the frame_id of the\n"
          "regions/searchable YAML, else world; a YAML file in another frame is an error.\n"
          "--export (repeatable): every inconsistent cell centre with kind and cluster, ASCII PLY or PCD.\n"

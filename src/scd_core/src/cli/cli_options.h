@@ -19,6 +19,9 @@ struct CliOptions
   std::vector<std::string> export_paths;  ///< --export (repeatable): inconsistent cells as .ply or .pcd
   std::string frame_id;         ///< --frame: frame of the octree files ("" = from the YAML inputs, else world)
   int repeat = 1;               ///< --repeat: run N times, report the median time
+  /// --trees compact|octomap: octree mode's trees as CompactOcTree (default; `fast` without
+  /// registration only, else octomap is used) or liboctomap OcTree (same result, ~5x the memory)
+  bool compact_trees = true;
   DetectionConfig config;
   bool help = false;
 };

@@ -98,7 +98,7 @@ bool loadInputs(const CliOptions& o, RunReport* report, Inputs* in, std::ostream
     return false;
   if (!o.regions_path.empty())
     return loadTree(o.target_path.empty() ? o.model_path : o.target_path, &in->target, err);
-  if (o.config.algorithm == Algorithm::Fast && !(o.config.registration_max_shift_m > 0.0))
+  if (o.compact_trees && o.config.algorithm == Algorithm::Fast && !(o.config.registration_max_shift_m > 0.0))
     return loadTree(o.model_path, &in->compact_model, err) && loadTree(o.target_path, &in->compact_target, err);
   return loadTree(o.model_path, &in->model, err) && loadTree(o.target_path, &in->target, err);
 }
