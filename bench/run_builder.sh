@@ -3,7 +3,8 @@
 # insertPointCloud (plain and discretize) on synthetic rack frames (640x480 / 320x240, 2 / 5 cm),
 # a far aisle frame and a real Kinect frame, plus the ray-cap comparison -> bench/results/builder.md
 # Run from the workspace root with devel/setup.bash sourced (as `make bench` does).
-# FRAMES / PLAIN_FRAMES: frames timed for ours / for liboctomap (slow at 2 cm).
+# FRAMES / PLAIN_FRAMES: frames timed for ours / for liboctomap (slow at 2 cm); PROFILE_FRAMES:
+# frames of the per-stage profile appended at the end (rack and uncapped aisle, 2 and 1 threads).
 # REAL_PCD: the real frame, read in place (default ../shared/data/mosd/learn33.pcd); if it is
 # absent the benchmark runs without it and says so in the results.
 set -euo pipefail
@@ -30,6 +31,17 @@ else
   echo "run_builder.sh: real frame $real not found; running without it" >&2
 fi
 "$exe" --frames "${FRAMES:-30}" --plain-frames "${PLAIN_FRAMES:-5}" "${real_args[@]}" --out bench/results/builder.md
+# Per-stage medians of ours, so the results say where a frame's time goes (issue 13's profile).
+{
+  printf '\n## Where the time goes: ours per stage, 640x480 @ 2 cm, median of %s frames\n\n' "${PROFILE_FRAMES:-20}"
+  printf 'prepare = points to keys and endpoint dedup; cast = ray walks marking free voxels; sort = free voxels to Morton-ordered update codes; update = the one batched tree descent.\n\n'
+  for scene in rack aisle; do
+    for threads in 2 1; do
+      printf -- '- %s, ' "$([ "$scene" = aisle ] && echo 'aisle (uncapped)' || echo rack)"
+      "$exe" --profile 640x480 --resolution 0.02 --scene "$scene" --threads "$threads" --frames "${PROFILE_FRAMES:-20}" 2>/dev/null
+    done
+  done
+} >> bench/results/builder.md
 echo "run_builder.sh: wrote bench/results/builder.md" >&2
 # The machine is shared: record how busy it was, since the timings depend on it.
 printf '\nLoad average at the end of the run (1/5/15 min): %s\n' "$(cut -d' ' -f1-3 /proc/loadavg)" >> bench/results/builder.md
