@@ -7,6 +7,9 @@
 mode: octree                 # "octree": model_octomap vs target_octomap; "regions": regions vs target_octomap
 max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
 input_timeout_s: 5.0         # [s] warn every this long, naming the topic, while model or target topic has sent no map yet (> 0)
+incremental: true            # octree mode: re-compare only where the builder's octomap_changes say the target changed (the
+                             #       same result as a full comparison); false = every cycle compares the whole map
+changes_topic: ""            # scd_msgs/OctomapChanges topic; "" = octomap_changes beside the target topic (octree_builder's)
 fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (map: mobile robot, world: fixed arm); regions and
                              #       searchable files without frame_id are in it; "" = whatever frame the target has
 viewpoints_m: []             # [m] [[x, y, z], ...] sensor positions in fixed_frame (a static camera: its one position): a change

@@ -71,6 +71,8 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
   changes_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("changed_cells", 5);
+  // Latched: a detector that joins late pairs the latched map with its changes message.
+  octomap_changes_pub_ = nh_.advertise<scd_msgs::OctomapChanges>("octomap_changes", 10, true);
   // The global /diagnostics topic, as every ROS driver reports its health.
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
   save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
@@ -116,11 +118,8 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
   try
   {
     cloudToPoints(*cloud, toPose(t.transform), &points_);
-    // Tracking costs a little per updated voxel: only while someone listens.
-    const bool track = changes_pub_.getNumSubscribers() > 0;
-    const IntegrationStats s =
-        integrator_.integrate(points_, octomap::point3d(o.x, o.y, o.z), *tree_, track ? &changes_ : nullptr);
-    if (track)
+    const IntegrationStats s = integrateTracked(octomap::point3d(o.x, o.y, o.z));
+    if (changes_pub_.getNumSubscribers() > 0)
       changes_pub_.publish(changedCellsCloud(changes_, *tree_, config_.frame_id, cloud->header.stamp));
     ++integrated_;
     dirty_ = true;
@@ -135,6 +134,31 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
   }
   if (config_.publish_rate_hz <= 0.)
     publishMaps();
+}
+
+IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin)
+{
+  // Tracking costs a little per updated voxel: only while someone listens.
+  const bool track = changes_pub_.getNumSubscribers() > 0;
+  // The changed region costs a pass over the points and two walks over the box's surface.
+  const bool bounds = octomap_changes_pub_.getNumSubscribers() > 0;
+  if (bounds)
+    changed_bounds_.beforeScan(points_, origin, integrator_.config(), *tree_);
+  else
+    changed_bounds_.markAll();
+  IntegrationStats s;
+  try
+  {
+    s = integrator_.integrate(points_, origin, *tree_, track ? &changes_ : nullptr);
+  }
+  catch (const std::invalid_argument&)
+  {
+    changed_bounds_.afterScan(*tree_, false);  // refused before touching the tree
+    throw;
+  }
+  if (bounds)
+    changed_bounds_.afterScan(*tree_);
+  return s;
 }
 
 void OctreeBuilder::onDropped(const sensor_msgs::PointCloud2ConstPtr& cloud,
@@ -212,14 +236,47 @@ bool OctreeBuilder::mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) c
 
 void OctreeBuilder::publishMaps()
 {
+  // One stamp for the maps and their changes message: the detector pairs them by it.
+  const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  publishChanges(stamp);
   octomap_compat_msgs::Octomap msg;
   if (mapMessage(true, &msg))
+  {
+    msg.header.stamp = stamp;
     binary_pub_.publish(msg);
+  }
   if (mapMessage(false, &msg))
+  {
+    msg.header.stamp = stamp;
     full_pub_.publish(msg);
+  }
   if (markers_pub_.getNumSubscribers() > 0)  // only build the cubes when RViz is watching
     markers_pub_.publish(occupiedCellMarkers(*tree_, config_.frame_id, msg.header.stamp));
   dirty_ = false;
+}
+
+void OctreeBuilder::publishChanges(const ros::Time& stamp)
+{
+  scd_msgs::OctomapChanges changes;
+  changes.header.frame_id = config_.frame_id;
+  changes.header.stamp = stamp;
+  changes.resolution = tree_->getResolution();
+  changes.sequence = ++publications_;
+  bool all = false;
+  for (const KeyBounds& box : changed_bounds_.take(&all))
+  {
+    const AxisBox m = toMetres(*tree_, box);
+    scd_msgs::AxisAlignedBox out;
+    out.min.x = m.min.x();
+    out.min.y = m.min.y();
+    out.min.z = m.min.z();
+    out.max.x = m.max.x();
+    out.max.y = m.max.y();
+    out.max.z = m.max.z();
+    changes.boxes.push_back(out);
+  }
+  changes.full = all || changes.sequence == 1;  // the first map: nothing earlier to build on
+  octomap_changes_pub_.publish(changes);
 }
 
 bool OctreeBuilder::saveToConfiguredPath()
@@ -261,6 +318,7 @@ bool OctreeBuilder::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
 bool OctreeBuilder::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
 {
   tree_->clear();
+  changed_bounds_.markAll();
   integrated_ = 0;
   dirty_ = true;
   publishMaps();
@@ -286,6 +344,7 @@ bool OctreeBuilder::onClearBox(octomap_compat_msgs::BoundingBoxQuery::Request& r
   std::size_t removed = 0;
   try
   {
+    changed_bounds_.markAll();  // a box clear is rare: the detector compares in full after it
     removed = clearBox(*tree_, lo, hi);
   }
   catch (const std::invalid_argument& e)

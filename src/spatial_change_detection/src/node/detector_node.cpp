@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
 
 #include "cells_cloud.h"
 #include "outputs.h"
@@ -28,6 +29,7 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   inconsistencies_pub_ = pnh_.advertise<scd_msgs::InconsistencyArray>("inconsistencies", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time_s", 1);
+  compare_mode_pub_ = pnh_.advertise<std_msgs::String>("compare_mode", 1);
   cells_pub_ = pnh_.advertise<sensor_msgs::PointCloud2>(
       "inconsistent_cells", 1, [this](const ros::SingleSubscriberPublisher& s) { cellsSubscribed(s); },
       ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
@@ -38,6 +40,8 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   if (node_config_.mode == "octree")
   {
     model_sub_ = nh_.subscribe("model_octomap", 1, &DetectorNode::modelCallback, this);
+    if (node_config_.incremental)
+      changes_ = std::make_unique<ChangesFeed>(nh_, changesTopic(node_config_.changes_topic, target_sub_.getTopic()));
   }
   else
   {
@@ -99,6 +103,7 @@ void DetectorNode::reconfigure(DetectorConfig& dynamic, uint32_t /*level*/)
     return;
   }
   config_ = candidate;
+  incremental_.reset();
   dirty_ = true;
 }
 
@@ -120,12 +125,14 @@ bool DetectorNode::decode(const octomap_compat_msgs::Octomap& msg, const std::st
 void DetectorNode::modelCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
 {
   model_heard_ = true;
+  incremental_.reset();  // before the old model goes: a new tree may get its address
   decode(*msg, "model", &model_);
 }
 
 void DetectorNode::targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg)
 {
   target_heard_ = true;
+  target_arrival_ = ros::WallTime::now();
   decode(*msg, "target", &target_);
 }
 
@@ -185,6 +192,8 @@ void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
 {
   if (!dirty_ || !inputsUsable())
     return;
+  if (changes_ && changes_->pending(target_.header, target_arrival_))
+    return;  // its changes message is on its way: one tick more saves a full comparison
   dirty_ = false;
   runCycle();
 }
@@ -219,7 +228,7 @@ void DetectorNode::runCycle()
 {
   const bool regions_mode = node_config_.mode == "regions";
   DetectionResult result = regions_mode ? detectRegionChanges(regions_.regions, *target_.tree, config_) :
-                                          detectOctreeChanges(*model_.tree, *target_.tree, config_);
+                                          compareOctrees();
   if (!result.ok())
   {
     ROS_ERROR_THROTTLE(kThrottleS, "detection failed: %s", result.error.c_str());
@@ -244,6 +253,25 @@ void DetectorNode::runCycle()
   cells_unsent_ = true;
   if (cells_pub_.getNumSubscribers() > 0)
     publishCells();
+}
+
+DetectionResult DetectorNode::compareOctrees()
+{
+  if (!changes_)
+    return detectOctreeChanges(*model_.tree, *target_.tree, config_);
+  std::vector<BoundingBox> boxes;
+  bool incremental = false;
+  DetectionResult result = changes_->boxesSince(target_.header, &boxes) ?
+                               incremental_.update(*model_.tree, *target_.tree, config_, boxes, &incremental) :
+                               incremental_.compareAll(*model_.tree, *target_.tree, config_);
+  changes_->compared(target_.header);
+  if (!result.ok())
+    incremental_.reset();
+  std_msgs::String mode;
+  mode.data = incremental ? "incremental" : "full";
+  compare_mode_pub_.publish(mode);
+  ROS_DEBUG("%s comparison over %zu changed boxes", mode.data.c_str(), boxes.size());
+  return result;
 }
 
 std::string DetectorNode::regionsFrame(const std::string& target_frame) const

@@ -17,7 +17,9 @@
 #include "spatial_change_detection/DetectorConfig.h"
 #include "scd_core/cell_export.h"
 #include "scd_core/detection.h"
+#include "scd_core/incremental_detection.h"
 #include "scd_core/regions_io.h"
+#include "changes_feed.h"
 #include "ros_params.h"
 
 namespace spatial_change_detection
@@ -46,6 +48,8 @@ private:
   void tick(const ros::WallTimerEvent& event);
   bool inputsUsable();
   void runCycle();
+  /// Octree mode: incremental when the changes feed pairs this map with the last, else in full.
+  DetectionResult compareOctrees();
   void publishCells();
   void cellsSubscribed(const ros::SingleSubscriberPublisher& subscriber);
   std::string regionsFrame(const std::string& target_frame) const;
@@ -59,11 +63,14 @@ private:
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<DetectorConfig>> reconfigure_server_;
   ros::Subscriber model_sub_, target_sub_;
-  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_;
+  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_, compare_mode_pub_;
   ros::ServiceServer reload_srv_;
   ros::WallTimer tick_timer_, regions_timer_, silence_timer_;
   bool model_heard_ = false, target_heard_ = false;  ///< a message arrived (even a refused one)
   TreeInput model_, target_;
+  std::unique_ptr<ChangesFeed> changes_;  ///< octree mode with ~incremental
+  IncrementalDetector incremental_;
+  ros::WallTime target_arrival_;
   RegionSet regions_;
   std::string regions_xml_;        ///< last seen regions params, to notice changes
   std::string searchable_frame_;   ///< frame of a searchable box loaded from file ("" = target frame)

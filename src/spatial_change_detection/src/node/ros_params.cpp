@@ -90,6 +90,8 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("input_timeout_s", config.input_timeout_s, config.input_timeout_s);
   pnh.param("searchable_file", config.searchable_file, config.searchable_file);
   pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
+  pnh.param("incremental", config.incremental, config.incremental);
+  pnh.param("changes_topic", config.changes_topic, config.changes_topic);
   XmlRpc::XmlRpcValue points;
   if (pnh.getParam("viewpoints_m", points) && !toPoints(points, &config.viewpoints_m))
     config.param_error = "~viewpoints_m must be a list of [x, y, z] points [m]";

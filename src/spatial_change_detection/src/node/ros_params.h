@@ -34,6 +34,11 @@ struct NodeConfig
   /// ~viewpoints_m: [[x, y, z], ...] where the sensor stood, in the fixed frame [m] (a static
   /// camera: its position); DetectionConfig::viewpoints_m. [] = no visibility test.
   std::vector<Vec3> viewpoints_m;
+  /// ~incremental: octree mode re-compares only where the builder's octomap_changes say the
+  /// target changed (same result as a full comparison); false = every cycle in full.
+  bool incremental = true;
+  /// ~changes_topic: scd_msgs/OctomapChanges; "" = octomap_changes beside the target topic.
+  std::string changes_topic;
   std::string param_error;  ///< a param that could not be read (validate() reports it)
 
   /// @return empty if valid, else what is wrong.

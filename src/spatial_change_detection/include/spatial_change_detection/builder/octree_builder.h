@@ -5,7 +5,8 @@
  * Subscribes:  cloud_in (sensor_msgs/PointCloud2), through a tf2 message filter to ~frame_id
  * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz),
  *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed),
- *              changed_cells (sensor_msgs/PointCloud2, after each cloud, while subscribed)
+ *              changed_cells (sensor_msgs/PointCloud2, after each cloud, while subscribed),
+ *              octomap_changes (scd_msgs/OctomapChanges, latched, with each map: where it changed)
  * Services:    octomap_binary, octomap_full (octomap_compat_msgs/GetOctomap = octomap_msgs/GetOctomap),
  *              ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt, only inside ~save_dir),
  *              ~reset (std_srvs/Empty; clears the map),
@@ -26,6 +27,7 @@
 #include <octomap/OcTree.h>
 #include <octomap_compat_msgs/BoundingBoxQuery.h>
 #include <octomap_compat_msgs/GetOctomap.h>
+#include <scd_msgs/OctomapChanges.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -37,6 +39,7 @@
 #include "spatial_change_detection/OctreeBuilderConfig.h"
 #include "spatial_change_detection/builder/builder_diagnostics.h"
 #include "scd_core/builder/builder_params.h"
+#include "scd_core/builder/changed_bounds.h"
 #include "scd_core/builder/fast_integrator.h"
 #include "scd_core/builder/pose_jump_gate.h"
 
@@ -68,6 +71,10 @@ private:
   /** Wall time: the status must keep coming while a bag is paused or time stands still. */
   void onDiagnosticsTimer(const ros::WallTimerEvent&);
   void publishMaps();
+  /** What changed since the last publication, stamped as the map it goes with. */
+  void publishChanges(const ros::Time& stamp);
+  /** integrate() with the changed region tracked while a detector listens. */
+  IntegrationStats integrateTracked(const octomap::point3d& origin);
   /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
   bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
   bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
@@ -88,7 +95,7 @@ private:
   std::unique_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud points_;      // reused between clouds
   std::vector<CellChange> changes_;  // likewise
-  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_;
+  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_, octomap_changes_pub_;
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
   dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
@@ -99,6 +106,8 @@ private:
   std::string last_cloud_frame_;  // for the clock check's look at the newest tf
   std::string save_dir_;  // ~save is confined here (fixed at start)
   PoseJumpGate jump_gate_;
+  ChangedBoundsTracker changed_bounds_;
+  std::uint64_t publications_ = 0;  // octomap_changes' sequence
   ros::Time last_stamp_;
   std::size_t dropped_ = 0, integrated_ = 0;
   bool dirty_ = true;  // map changed since the last publication
