@@ -14,6 +14,13 @@ fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (m
                              #       searchable files without frame_id are in it; "" = whatever frame the target has
 viewpoints_m: []             # [m] [[x, y, z], ...] sensor positions in fixed_frame (a static camera: its one position): a change
                              #       needs a line of sight in the recording that calls the space free; [] = no such test
+camera_frame: camera_rgb_optical_frame  # live camera's optical frame (tf, in fixed_frame): a missing cluster needs min_cells cells
+                             #       a camera pose looked at head-on (in view, a line of sight, not a grazing ray); "" = no such
+                             #       test; no tf (maps from files) = no test either
+camera_hfov_deg: 58.0        # [deg] the camera's horizontal field of view (Xtion / Kinect v1)
+camera_vfov_deg: 45.0        # [deg] its vertical field of view
+camera_max_range_m: 3.5      # [m] farther cells were not in the camera's range
+head_on_max_incidence_deg: 60.0  # [deg] a view this far or farther from the surface normal only grazes the surface
 
 # --- Regions mode ---------------------------------------------------------------------------------
 regions_namespace: /regions  # parameter namespace holding {frame_id, regions: {id: {name, center, size, state}}}

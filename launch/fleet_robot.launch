@@ -39,6 +39,7 @@
     <node machine="$(arg machine)" pkg="spatial_change_detection" type="detector_node" name="detector" output="screen">
       <rosparam command="load" file="$(arg detector_config)"/>
       <param name="fixed_frame" value="$(arg fixed_frame)"/>
+      <param name="camera_frame" value="$(arg robot)/camera_rgb_optical_frame"/>
       <remap from="model_octomap" to="$(arg model_topic)"/>
       <remap from="target_octomap" to="octomap_full"/>
     </node>

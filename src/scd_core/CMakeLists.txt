@@ -44,6 +44,7 @@ add_library(${PROJECT_NAME}
   src/confined_path.cpp
   src/detection.cpp
   src/detection_config.cpp
+  src/incidence.cpp
   src/incremental_detection.cpp
   src/octree_io.cpp
   src/regions_io.cpp
@@ -122,6 +123,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
     test/test_fast_vs_thesis.cpp
+    test/test_incidence.cpp
     test/test_registration_and_centre.cpp
     test/test_robustness.cpp
     test/test_visibility.cpp

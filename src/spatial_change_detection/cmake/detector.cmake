@@ -12,6 +12,7 @@ target_link_libraries(scd_master_reconnect ${catkin_LIBRARIES})
 
 # The node: mode:=octree|regions, see README.
 add_executable(detector_node
+  src/node/camera_views.cpp
   src/node/cells_cloud.cpp
   src/node/changes_feed.cpp
   src/node/detector_main.cpp
@@ -41,6 +42,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/detector_searchable_params.test DEPENDENCIES detector_node)
   add_rostest(test/detector_cells_cloud.test DEPENDENCIES detector_node)
   add_rostest(test/detector_silence.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_head_on.test DEPENDENCIES detector_node)
   add_rostest(test/detector_incremental.test DEPENDENCIES detector_node octree_builder_node)
   # Launches the documented examples (launch/, READMEs); needs scenario_sim and the builder.
   add_rostest(test/launch_examples.test DEPENDENCIES detector_node octree_builder_node)

@@ -37,6 +37,14 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   applySearchableFile();
   reconfigure_server_->setCallback([this](DetectorConfig& c, uint32_t level) { reconfigure(c, level); });
   target_sub_ = nh_.subscribe("target_octomap", 1, &DetectorNode::targetCallback, this);
+  if (!node_config_.camera_frame.empty())
+  {
+    camera_views_ = std::make_unique<CameraViewTracker>(nh_, node_config_.fixed_frame, node_config_.camera_frame);
+    const HeadOnConfig& h = node_config_.head_on;
+    ROS_INFO("missing clusters need head-on views of camera_frame '%s': fov %.1f x %.1f deg, range %.2f m, "
+             "incidence < %.1f deg",
+             node_config_.camera_frame.c_str(), h.hfov_deg, h.vfov_deg, h.max_range_m, h.max_incidence_deg);
+  }
   if (node_config_.mode == "octree")
   {
     model_sub_ = nh_.subscribe("model_octomap", 1, &DetectorNode::modelCallback, this);
@@ -233,6 +241,14 @@ void DetectorNode::runCycle()
   {
     ROS_ERROR_THROTTLE(kThrottleS, "detection failed: %s", result.error.c_str());
     return;
+  }
+  if (camera_views_ && !regions_mode)
+  {
+    const std::size_t dropped =
+        dropGrazedMissing(&result.clusters, *model_.tree, *target_.tree, camera_views_->views(), node_config_.head_on,
+                          EvidenceRule::fromProbabilities(config_.free_max_probability, config_.occupied_min_probability),
+                          config_.min_cells);
+    ROS_DEBUG("%zu missing clusters only grazed by %zu camera views", dropped, camera_views_->views().size());
   }
   CycleInfo info;
   info.header = target_.header;

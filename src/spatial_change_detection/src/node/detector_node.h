@@ -20,6 +20,7 @@
 #include "scd_core/incremental_detection.h"
 #include "scd_core/regions_io.h"
 #include "changes_feed.h"
+#include "camera_views.h"
 #include "ros_params.h"
 
 namespace spatial_change_detection
@@ -72,6 +73,7 @@ private:
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;
   RegionSet regions_;
+  std::unique_ptr<CameraViewTracker> camera_views_;  ///< set when ~camera_frame names one
   std::string regions_xml_;        ///< last seen regions params, to notice changes
   std::string searchable_frame_;   ///< frame of a searchable box loaded from file ("" = target frame)
   bool dirty_ = false;             ///< inputs or settings changed since the last cycle

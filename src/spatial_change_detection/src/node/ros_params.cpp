@@ -77,6 +77,11 @@ std::string NodeConfig::validate() const
     return "~regions_check_period_s must be > 0";
   if (!(std::isfinite(input_timeout_s) && input_timeout_s > 0.0))
     return "~input_timeout_s must be > 0";
+  if (!camera_frame.empty() && fixed_frame.empty())
+    return "~camera_frame needs a ~fixed_frame to look the camera up in";
+  const std::string head_on_error = head_on.validate();
+  if (!head_on_error.empty())
+    return "~camera_*/~head_on_*: " + head_on_error;
   return "";
 }
 
@@ -92,6 +97,11 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
   pnh.param("incremental", config.incremental, config.incremental);
   pnh.param("changes_topic", config.changes_topic, config.changes_topic);
+  pnh.param("camera_frame", config.camera_frame, config.camera_frame);
+  pnh.param("camera_hfov_deg", config.head_on.hfov_deg, config.head_on.hfov_deg);
+  pnh.param("camera_vfov_deg", config.head_on.vfov_deg, config.head_on.vfov_deg);
+  pnh.param("camera_max_range_m", config.head_on.max_range_m, config.head_on.max_range_m);
+  pnh.param("head_on_max_incidence_deg", config.head_on.max_incidence_deg, config.head_on.max_incidence_deg);
   XmlRpc::XmlRpcValue points;
   if (pnh.getParam("viewpoints_m", points) && !toPoints(points, &config.viewpoints_m))
     config.param_error = "~viewpoints_m must be a list of [x, y, z] points [m]";

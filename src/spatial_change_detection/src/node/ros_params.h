@@ -14,6 +14,7 @@
 
 #include "spatial_change_detection/DetectorConfig.h"
 #include "scd_core/detection_config.h"
+#include "scd_core/incidence.h"
 #include "scd_core/regions_io.h"
 
 namespace spatial_change_detection
@@ -39,6 +40,11 @@ struct NodeConfig
   bool incremental = true;
   /// ~changes_topic: scd_msgs/OctomapChanges; "" = octomap_changes beside the target topic.
   std::string changes_topic;
+  /// ~camera_frame: the live camera's optical frame, looked up in fixed_frame by tf; a missing
+  /// cluster is reported only if a camera pose looked at enough of it head-on. "" = no such test.
+  std::string camera_frame;
+  /// ~camera_hfov_deg, ~camera_vfov_deg, ~camera_max_range_m, ~head_on_max_incidence_deg.
+  HeadOnConfig head_on;
   std::string param_error;  ///< a param that could not be read (validate() reports it)
 
   /// @return empty if valid, else what is wrong.
