@@ -114,12 +114,15 @@ class Scenario:
         """Render the frame at a trajectory sample with noise and the calibration error."""
         true_pose = self.nominal_world_from_optical(sample) @ self.calibration_offset
         shape = (self.camera.height_px, self.camera.width_px)
-        hits = cast_rays(self._primitives, true_pose, self._rays, self.camera)
+        # Moving objects stand where they are at this sample; the primitive order (and so the
+        # colour and material tables) is the same at every time.
+        prims = self.scene.primitives_at(sample.t_s)
+        hits = cast_rays(prims, true_pose, self._rays, self.camera)
         # Lateral noise on depth-edge pixels only: cast those again along jittered rays.
         band = jitter_band(self.cfg.noise, hits.depth_m)
         jitter = None if band is None else lateral_jitter(self.cfg.noise, shape, self._rng, band)
         if jitter is not None:
-            hits = recast_pixels(self._primitives, true_pose, pixel_rays(self.camera, jitter),
+            hits = recast_pixels(prims, true_pose, pixel_rays(self.camera, jitter),
                                  self.camera, band, hits)
         depth = apply_depth_noise(self.cfg.noise, self.camera, hits, self._metal[hits.index],
                                   self._rng, self.fixed_depth_error)

@@ -12,6 +12,7 @@ from scd_common.rotations import make_transform, matrix_from_rpy, rpy_from_matri
 
 from . import catalog
 from .geometry import pose_to_transform
+from .motion import MotionError, parse_motion
 
 TYPE_COLOURS = {
     "rack": (40, 90, 170), "small_box": (30, 110, 200), "pallet": (170, 130, 80),
@@ -19,7 +20,7 @@ TYPE_COLOURS = {
     "box": (120, 120, 120), "floor": (110, 110, 105),
 }
 _ID_RE = re.compile(r"^[a-zA-Z0-9_]+$")
-_OBJECT_KEYS = {"id", "type", "model", "size", "pose", "on_rack", "material", "rack"}
+_OBJECT_KEYS = {"id", "type", "model", "size", "pose", "on_rack", "material", "rack", "trajectory"}
 FLOOR_ID = "floor"
 
 
@@ -76,6 +77,7 @@ class SceneObject:
     material: str
     primitives: list = field(default_factory=list)
     rack: RackConfig = None
+    motion: object = None  # motion.MotionPath of a moving object (pose: at its first waypoint)
 
     def ground_truth(self):
         """Dict for the ground-truth YAML: resolved pose, centre, size, world AABB [m]."""
@@ -87,6 +89,7 @@ class SceneObject:
                      "rpy_deg": _floats(np.degrees(rpy_from_matrix(self.pose[:3, :3])))},
             "center": _floats(centre), "size": _floats(self.size_m),
             "aabb": {"min": _floats(pts.min(axis=0)), "max": _floats(pts.max(axis=0))},
+            **({"trajectory": self.motion.ground_truth()} if self.motion is not None else {}),
         }
 
 
@@ -101,6 +104,18 @@ class Scene:
     def primitives(self):
         """All primitives to render, the floor last."""
         prims = [p for o in self.objects for p in o.primitives]
+        return prims + ([self.floor] if self.floor is not None else [])
+
+    def primitives_at(self, t_s):
+        """The primitives at recording time t_s [s] (moving objects moved), in primitives() order."""
+        if not any(o.motion is not None for o in self.objects):
+            return self.primitives()
+        prims = []
+        for o in self.objects:
+            offset = None if o.motion is None else o.motion.offset_at(t_s)
+            for p in o.primitives:
+                prims.append(p if offset is None else Primitive(p.object_id, p.part, offset @ p.pose,
+                                                                p.half_extents_m, p.material, p.colour))
         return prims + ([self.floor] if self.floor is not None else [])
 
     def object(self, object_id):
@@ -171,13 +186,23 @@ def _parse_object(entry, index, known):
     if otype == "rack":
         return _parse_rack(entry, oid, where)
     model, size = _object_size(entry, otype, where)
-    pose = _object_pose(entry, where, known)
+    motion = None
+    if "trajectory" in entry:
+        if "pose" in entry or "on_rack" in entry:
+            raise SceneError(f"{where}: a moving object gives its trajectory, not pose or on_rack")
+        try:
+            motion, rpy = parse_motion(entry["trajectory"])
+        except MotionError as e:
+            raise SceneError(f"{where}: {e}") from e
+        pose = pose_to_transform(motion.waypoints_m[0], rpy)
+    else:
+        pose = _object_pose(entry, where, known)
     material = entry.get("material", "matte")
     if material not in ("matte", "metal"):
         raise SceneError(f"{where}: material must be 'matte' or 'metal'")
     centre = pose @ make_transform(translation=[0, 0, size[2] / 2])
     prim = Primitive(oid, "", centre, size / 2, material, TYPE_COLOURS[otype])
-    return SceneObject(oid, otype, model, size, pose, material, [prim])
+    return SceneObject(oid, otype, model, size, pose, material, [prim], motion=motion)
 
 
 def _object_size(entry, otype, where):
@@ -256,6 +281,14 @@ def _parse_rack(entry, oid, where):
     return obj
 
 
+def post_offsets_x_m(cfg):
+    """Centres of a rack's uprights along its length, in the rack frame [m]: one at each end and
+    one at least every 1.2 m between (a region generator must leave them out of the free space)."""
+    n_x = int(np.ceil(cfg.length_m / 1.2)) + 1
+    w = cfg.post_width_m
+    return np.linspace(-cfg.length_m / 2 + w / 2, cfg.length_m / 2 - w / 2, n_x)
+
+
 def _rack_primitives(rack):
     cfg, prims = rack.rack, []
     colour = TYPE_COLOURS["rack"]
@@ -263,9 +296,8 @@ def _rack_primitives(rack):
     def add(part, local, half):
         prims.append(Primitive(rack.id, part, rack.pose @ local, np.asarray(half), "metal", colour))
 
-    n_x = int(np.ceil(cfg.length_m / 1.2)) + 1
     w = cfg.post_width_m
-    for i, x in enumerate(np.linspace(-cfg.length_m / 2 + w / 2, cfg.length_m / 2 - w / 2, n_x)):
+    for i, x in enumerate(post_offsets_x_m(cfg)):
         for j, y in enumerate((-cfg.depth_m / 2 + w / 2, cfg.depth_m / 2 - w / 2)):
             add(f"post_{i}_{j}", make_transform(translation=[x, y, cfg.height_m / 2]),
                 [w / 2, w / 2, cfg.height_m / 2])
