@@ -7,9 +7,11 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 
+#include "morton_drain.h"
 #include "morton_update.h"
 #include "ray_caster.h"
 #include "voxel_marks.h"
@@ -253,8 +255,10 @@ struct Scan
   }
 
   /**
-   * Casts rays[first, last); appends the mark indices of newly free voxels to *free_indices (with
-   * a crop box, also the odd voxel just outside it at a face tie: sortedCodes drops those).
+   * Casts rays[first, last), marking the voxels they cross free; on the hash map (not the grid,
+   * which drainMorton reads out) also appends the mark indices of newly free voxels to
+   * *free_indices (with a crop box, also the odd voxel just outside it at a face tie: sortedCodes
+   * and drainMorton drop those).
    * Each voxel is written to the output and the output advanced only if the voxel is new: the
    * branch on "new" was mispredicted often enough to cost a third of the casting time.
    */
@@ -272,9 +276,16 @@ struct Scan
     free_indices->resize(std::max(free_indices->capacity(), used + 4096));
     std::int64_t* out = free_indices->data() + used;
     std::int64_t* out_end = free_indices->data() + free_indices->size();
+    // The grid keeps every mark until drainMorton reads them out: no list of free voxels needed.
+    constexpr bool list = !std::is_same<Marks, VoxelMarkGrid>::value;
     const auto visit = [&](std::int64_t i) {
-      *out = i;
-      out += marker.markFree(i);
+      if (list)
+      {
+        *out = i;
+        out += marker.markFree(i);
+      }
+      else
+        marker.markFree(i);
     };
     const std::vector<Ray>& rays = buf.rays;
     for (std::size_t r = first; r < last; ++r)
@@ -290,7 +301,7 @@ struct Scan
       std::size_t room = 8;
       for (unsigned a = 0; a < 3; ++a)
         room += std::size_t(std::abs(int(ray.key_end[a]) - int(key_origin[a])));
-      if (std::size_t(out_end - out) < room)
+      if (list && std::size_t(out_end - out) < room)
       {
         used = std::size_t(out - free_indices->data());
         free_indices->resize(std::max(2 * free_indices->size(), used + room));
@@ -433,6 +444,22 @@ void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Clo
   stats->cast_ms = msSince(t);
   // Clearing marks from several threads is safe: every thread only writes zeros (relaxed stores).
   collectCodes(scan, marks, threads > 1, stats);
+  stats->sort_ms = msSince(t);
+}
+
+/** The grid holds every marked voxel: read them out in order instead of sorting cast lists. */
+void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* stats, Clock::time_point* t)
+{
+  scan.dedupe(marks);
+  stats->unique_endpoints = scan.endpoint_voxels;
+  stats->prepare_ms += msSince(t);
+  castAll(scan, marks, threads);
+  stats->cast_ms = msSince(t);
+  ScanBuffers& buf = scan.buf;
+  buf.codes.clear();
+  drainMorton(marks, scan.crop_enabled ? &scan.crop : nullptr, &buf.codes);
+  stats->occupied_updates = buf.occupied.size();
+  stats->free_updates = buf.codes.size() - buf.occupied.size();
   stats->sort_ms = msSince(t);
 }
 }  // namespace

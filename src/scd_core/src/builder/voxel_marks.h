@@ -5,6 +5,7 @@
 #ifndef SCD_CORE_BUILDER_VOXEL_MARKS_H
 #define SCD_CORE_BUILDER_VOXEL_MARKS_H
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -64,13 +65,21 @@ public:
   VoxelMarkGrid& operator=(const VoxelMarkGrid&) = delete;
   ~VoxelMarkGrid() { std::free(cells_); }
 
-  /** Covers keys lo..hi (inclusive). @return false (grid unusable) if that exceeds max_cells. */
+  /** Bricks of 2^kBrickBits voxels per edge tile the grid (see drainMorton). */
+  static constexpr unsigned kBrickBits = 3;
+
+  /**
+   * Covers keys lo..hi (inclusive), and more: the box is widened to whole bricks aligned in key
+   * space. @return false (grid unusable) if that exceeds max_cells.
+   */
   bool reset(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi, std::size_t max_cells)
   {
-    lo_ = lo;
-    bx_ = ceilLog2(std::size_t(hi[0]) - lo[0] + 1);
-    by_ = ceilLog2(std::size_t(hi[1]) - lo[1] + 1);
-    ez_ = std::size_t(hi[2]) - lo[2] + 1;
+    constexpr unsigned brick = 1u << kBrickBits;
+    for (unsigned a = 0; a < 3; ++a)
+      lo_[a] = octomap::key_type(lo[a] & ~(brick - 1));
+    bx_ = std::max(kBrickBits, ceilLog2(std::size_t(hi[0]) - lo_[0] + 1));
+    by_ = std::max(kBrickBits, ceilLog2(std::size_t(hi[1]) - lo_[1] + 1));
+    ez_ = (std::size_t(hi[2]) - lo_[2] + brick) & ~std::size_t(brick - 1);
     const std::size_t cells = (std::size_t(1) << (bx_ + by_)) * ez_;
     if (cells > max_cells)
       return false;
@@ -102,6 +111,12 @@ public:
                               octomap::key_type(lo_[1] + ((u >> bx_) & ((std::size_t(1) << by_) - 1))),
                               octomap::key_type(lo_[2] + (u >> (bx_ + by_))));
   }
+  /** The key of index 0 (brick-aligned). */
+  const octomap::OcTreeKey& low() const { return lo_; }
+  /** Voxels covered along axis a (whole bricks). */
+  std::size_t extent(unsigned a) const { return a == 0 ? std::size_t(1) << bx_ : a == 1 ? std::size_t(1) << by_ : ez_; }
+  /** The cells; for one thread once casting is over (see drainMorton). */
+  std::uint8_t* data() { return cells_; }
   /** Index steps per key step on x, y, z. */
   void strides(std::int64_t out[3]) const
   {

@@ -257,6 +257,49 @@ TEST(FastIntegrator, BigCloudOnTwoThreadsEqualsInsertPointCloudWithDiscretize)
   }
 }
 
+TEST(FastIntegrator, EqualsInsertPointCloudWithDiscretizeAtTheEndsOfKeySpace)
+{
+  // The mark grid is read out in bricks of 8^3 keys, aligned in key space: scans against the
+  // lowest and highest keys (partial bricks, a grid that would reach past key 0xffff) and across
+  // a key-space half (every Morton bit differs) must lose no voxel.
+  const double resolution_m = 0.05;
+  const double edge_m = 32768 * resolution_m;
+  for (const octomap::point3d shift : { octomap::point3d(float(edge_m - 1.7), float(edge_m - 0.7), float(edge_m - 0.6)),
+                                        // 0.5 m further in: next to the lowest keys liboctomap's own tree goes wrong
+                                        octomap::point3d(float(1.3 - edge_m), float(1.2 - edge_m), float(1.1 - edge_m)),
+                                        octomap::point3d(0.f, 0.f, 0.f) })
+  {
+    octomap::Pointcloud pc = scene();
+    pc.transform(octomath::Pose6D(shift, octomath::Quaternion()));
+    IntegratorConfig cfg = config(resolution_m, 2);
+    FastIntegrator integrator(cfg);
+    auto ours = integrator.makeTree(), discrete = integrator.makeTree();
+    const octomap::point3d origin = shift + octomap::point3d(0.02f, -0.1f, 0.05f);
+    integrator.integrate(pc, origin, *ours);
+    discrete->insertPointCloud(pc, origin, -1., false, true);
+    EXPECT_GT(ours->size(), 1000u) << "shift " << shift;
+    EXPECT_TRUE(sameTree(*ours, *discrete)) << "shift " << shift;
+  }
+}
+
+TEST(FastIntegrator, ScanTooWideForTheMarkGridEqualsInsertPointCloudWithDiscretize)
+{
+  // Endpoints 30 x 30 x 10 m apart at 5 cm: more cells than the dense grid may take, so the
+  // marks live in the hash map and the update codes are sorted instead of read out of the grid.
+  octomap::Pointcloud pc = scene();
+  for (int i = 0; i < 200; ++i)
+    pc.push_back(-15.f + 0.15f * float(i), 15.f - 0.11f * float(i), -5.f + 0.05f * float(i));
+  for (int threads : { 1, 2 })
+  {
+    FastIntegrator integrator(config(0.05, threads));
+    auto ours = integrator.makeTree(), discrete = integrator.makeTree();
+    const octomap::point3d origin(0.02f, -0.1f, 0.05f);
+    integrator.integrate(pc, origin, *ours);
+    discrete->insertPointCloud(pc, origin, -1., false, true);
+    EXPECT_TRUE(sameTree(*ours, *discrete)) << threads << " thread(s)";
+  }
+}
+
 TEST(FastIntegrator, CloseToPlainInsertPointCloud)
 {
   Comparison c(config(0.02));

@@ -16,8 +16,9 @@
  *    traversal at its face: the same voxels up to floating-point ties at voxel corners).
  * How it is fast: endpoints are discretised and deduplicated in a dense voxel grid, free keys are
  * deduplicated in the same grid (no hash sets), rays are cut to the crop box analytically, rays
- * are cast on num_threads threads, and the tree is updated in one Morton-ordered descent instead
- * of one root-to-leaf search per key.
+ * are cast on num_threads threads, the updates are read out of the grid already in Morton order
+ * (no sort), and the tree is updated in one Morton-ordered descent instead of one root-to-leaf
+ * search per key.
  */
 #ifndef SCD_CORE_BUILDER_FAST_INTEGRATOR_H
 #define SCD_CORE_BUILDER_FAST_INTEGRATOR_H
