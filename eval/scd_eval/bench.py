@@ -48,6 +48,7 @@ class DataSet:
     noise_scale: float = 1.0    # > 1: noise and calibration error scaled up (noisy_sim)
     mode: str = "octree"        # "regions": regions from the model's truth vs target octree
     aisle: tuple = None         # regions mode: free aisle box (min, max) [m]
+    floor_areas: tuple = ()     # regions mode: floor areas (min, max) [m], free but for pallets
     profile: str = ""           # detect --profile for every run ("" = the detector's defaults)
     grid_kind: str = "table9"   # "table9" (the dissertation's grid) or "real" (grid.real_grid)
     viewpoints: tuple = ()      # detect --viewpoint: the one static sensor position [m] if known
@@ -99,7 +100,7 @@ def detect_pairs(pipe, ds, recs, tick):
     results = []
     for m, t in ds.pairs:
         pr = PairResult(m, t, pair_truth(recs[m].boxes, recs[t].boxes))
-        regions = pipe.regions(recs[m].truth, ds.aisle) if ds.mode == "regions" else None
+        regions = pipe.regions(recs[m].truth, ds.aisle, ds.floor_areas) if ds.mode == "regions" else None
         model = None if regions else recs[m].octree
         for label, params in ds.parameter_sets():
             path = pipe.detect(model, recs[t].octree, params, ds.searchable or None, regions)

@@ -36,6 +36,8 @@ def _second(name, a, b, searchable, **kw):
 
 
 AISLE_FREE = ((-2.0, -1.45, 0.1), (2.0, -0.7, 1.8))
+# The floor beyond each end of the aisle's racks, where the pallets stand (racks end at |x| 2.05).
+FLOOR_AREAS = (((-3.5, -0.65, 0.06), (-2.1, 0.65, 1.9)), ((2.1, -0.65, 0.06), (3.5, 0.65, 1.9)))
 
 
 def second(frames=60, resolution="vga"):
@@ -48,7 +50,8 @@ def second(frames=60, resolution="vga"):
         _second("second/aisle", "aisle_a", "aisle_b", "searchable_aisle.yaml",
                 trajectory="aisle", seed_base=210, **common),
         _second("second/aisle-regions", "aisle_a", "aisle_b", "searchable_aisle.yaml",
-                trajectory="aisle", seed_base=210, mode="regions", aisle=AISLE_FREE, **common),
+                trajectory="aisle", seed_base=210, mode="regions", aisle=AISLE_FREE,
+                floor_areas=FLOOR_AREAS, **common),
         DataSet("second/noise-x2", {n: os.path.join(REPRO_DIR, f"scenario_{n}.yaml")
                                     for n in (1, 2, 3)},
                 table7.ordered_pairs((1, 2, 3)),

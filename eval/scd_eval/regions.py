@@ -1,6 +1,7 @@
 """A regions model (shared Regions YAML format) from a scene's ground truth, as a World Model
-region generator would make it: every box/pallet an occupied region, the rest of each rack level
-and the aisle in front of the racks free."""
+region generator would make it (wm_json_bridge.regions: containers minus their objects): every
+box/pallet an occupied region; the rest of each rack level (its whole depth, between the
+uprights), of each floor area and the aisle in front of the racks free."""
 import yaml
 
 CLEARANCE_M = 0.03   # regions stop this short of objects, so neighbours' cells do not count
@@ -24,13 +25,14 @@ def _free_intervals(lo, hi, taken):
     return out
 
 
-def regions_from_truth(truth, aisle=None):
+def regions_from_truth(truth, aisle=None, floor_areas=()):
     """Regions dict ({frame_id, regions}) from a parsed truth YAML document.
 
     truth: scenario_sim truth with racks (their level heights are read from the scene file it
-    names); aisle: optional (min, max) of a free aisle box [m].
+    names); aisle: optional (min, max) of a free aisle box [m]; floor_areas: (min, max) boxes
+    where pallets stand [m], free but for the objects whose centre lies in them (cut along x).
     """
-    from scenario_sim.scene import load_scene   # rack geometry (level heights) of the scene
+    from scenario_sim.scene import load_scene, post_offsets_x_m   # the scene's rack geometry
     scene = load_scene(truth["scene"])
     objects = [o for o in truth["objects"] if o["type"] not in ("rack", "floor")]
     regions = {}
@@ -46,13 +48,22 @@ def regions_from_truth(truth, aisle=None):
             on_level = [(o["aabb"]["min"][0], o["aabb"]["max"][0]) for o in objects
                         if abs(o["aabb"]["min"][2] - z0) < 0.02
                         and x0 - geo.length_m / 2 < o["center"][0] < x0 + geo.length_m / 2]
+            on_level += [(x0 + x - geo.post_width_m / 2, x0 + x + geo.post_width_m / 2)
+                         for x in post_offsets_x_m(geo)]   # uprights, the middle ones too
             lo_x = x0 - geo.length_m / 2 + geo.post_width_m + CLEARANCE_M
             hi_x = x0 + geo.length_m / 2 - geo.post_width_m - CLEARANCE_M
             for k, (a, b) in enumerate(_free_intervals(lo_x, hi_x, on_level)):
-                lo = [a, y0 - geo.depth_m / 2 + 0.05, z0 + CLEARANCE_M]
-                hi = [b, y0 + geo.depth_m / 2 - 0.05, z_hi]
+                lo = [a, y0 - geo.depth_m / 2 + CLEARANCE_M, z0 + CLEARANCE_M]
+                hi = [b, y0 + geo.depth_m / 2 - CLEARANCE_M, z_hi]
                 regions[f"free_{rack.id}_l{level}_{k}"] = _region(
                     f"rack {rack.id} level {level} free", lo, hi, "free")
+    for n, (lo_a, hi_a) in enumerate(floor_areas):
+        inside = [(o["aabb"]["min"][0], o["aabb"]["max"][0]) for o in objects
+                  if all(lo_a[i] < o["center"][i] < hi_a[i] for i in range(2))]
+        for k, (a, b) in enumerate(_free_intervals(lo_a[0] + CLEARANCE_M, hi_a[0] - CLEARANCE_M, inside)):
+            lo = [a, lo_a[1] + CLEARANCE_M, lo_a[2] + CLEARANCE_M]
+            hi = [b, hi_a[1] - CLEARANCE_M, hi_a[2] - CLEARANCE_M]
+            regions[f"free_floor{n}_{k}"] = _region(f"floor area {n} free", lo, hi, "free")
     if aisle:
         regions["free_aisle"] = _region("aisle", aisle[0], aisle[1], "free")
     return {"frame_id": "world", "regions": regions}

@@ -182,19 +182,19 @@ class Pipeline:
 
         return os.path.join(self.cache.produce("capture", key, make), "rec.bag")
 
-    def regions(self, truth_path, aisle=None):
+    def regions(self, truth_path, aisle=None, floor_areas=()):
         """Path of a regions YAML made from a recording's truth (regions.regions_from_truth)."""
         import yaml
 
         from .regions import regions_from_truth, write_regions
         src = os.path.dirname(os.path.abspath(__file__))
         key = key_of(step="regions", tool=file_hash(os.path.join(src, "regions.py")),
-                     truth=file_hash(truth_path), aisle=aisle)
+                     truth=file_hash(truth_path), aisle=aisle, floor_areas=list(floor_areas))
 
         def make(d):
             with open(truth_path) as f:
                 truth = yaml.safe_load(f)
-            write_regions(os.path.join(d, "regions.yaml"), regions_from_truth(truth, aisle))
+            write_regions(os.path.join(d, "regions.yaml"), regions_from_truth(truth, aisle, floor_areas))
 
         return os.path.join(self.cache.produce("regions", key, make), "regions.yaml")
 
