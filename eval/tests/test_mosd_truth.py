@@ -114,3 +114,14 @@ def test_real_sets_pass_the_camera_position_to_every_detect_run(tmp_path):
         args = detect_args(params)
         assert args[:2] == ["--profile", "fixed-camera"]
         assert args[2:4] == ["--viewpoint", "0.0,0.0,0.0"]
+
+
+def test_added_objects_side_by_side_are_one_group_and_apart_two(monkeypatch):
+    monkeypatch.setattr(mosd, "MIN_OBJECT_PIXELS", 10)
+    model = capture("A", {})
+    touching = capture("B", {2: (slice(5, 15), slice(5, 10), 0.7), 3: (slice(5, 15), slice(10, 15), 0.7)})
+    apart = capture("C", {2: (slice(5, 15), slice(5, 10), 0.7), 3: (slice(5, 15), slice(25, 30), 0.7)})
+    t = mosd.pair_truth(model, touching)
+    assert len(t.exceeding) == 2 and t.change_groups == {"exceeding": 1, "missing": 0}
+    assert mosd.pair_truth(model, apart).change_groups["exceeding"] == 2
+    assert mosd.pair_truth(touching, model).change_groups == {"exceeding": 0, "missing": 1}
