@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Detector benchmark: median detection cycle (compare + cluster + filter) of `fast` and `thesis`
 # on 1 to 1024 racks at 2 cm (SCD_BENCH_MAX_RACKS=256 stops earlier), a 1-box change on 64 and 1024
-# racks, memory per m^2 of rack face, and the real FR-079 map with known changes.
+# racks (compared in full and by the incremental cycle), memory per m^2 of rack face, and the real
+# FR-079 map with known changes.
 # Writes bench/results/detector.md. Run from the workspace root after a build, with
 # devel/setup.bash sourced (make bench does both).
 set -euo pipefail

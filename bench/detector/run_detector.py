@@ -103,16 +103,26 @@ def bench_racks(workdir):
     return rows
 
 
+def incremental_cycle(out, change, repeat):
+    """The incremental cycle of the live detector on the pair (scd_bench_incremental): the map before the
+    change compared, then only the changed box (grown to the leaves straddling it, as the builder sends it)."""
+    args = [find_binary("scd_bench_incremental"), os.path.join(out, "model.bt"), os.path.join(out, "target.bt")]
+    args += ["%.6f" % v for v in change["min"] + change["max"]] + [str(repeat)]
+    return json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
+
+
 def bench_one_box(workdir):
-    """The 1-box-change case: one box removed, the whole map compared again (there is no incremental compare)."""
+    """The 1-box-change case: one box removed; the whole map compared again, and the incremental cycle."""
     rows = []
     for n in [s for s in ONE_BOX_SIZES if s <= MAX_RACKS]:
         print("run_detector: %d racks, one box removed: generating" % n, flush=True)
         out, changes, _ = scenes(workdir, n, one_box=True)
         fast, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", repeats(n),
                            os.path.join(out, "fast.json"))
+        print("run_detector: %d racks, one box removed: incremental cycle" % n, flush=True)
+        inc = incremental_cycle(out, changes[0], FAST_REPEAT)
         rows.append({"racks": n, "fast_s": fast["timing"]["median_total_s"], "rss": rss,
-                     "match": match(fast, changes, RESOLUTION_M), "changes": len(changes)})
+                     "match": match(fast, changes, RESOLUTION_M), "changes": len(changes), "incremental": inc})
         shutil.rmtree(out)
     return rows
 
@@ -164,12 +174,21 @@ def memory_section(rows):
 
 def one_box_section(one_box):
     lines = ["", "## 1-box change", "",
-             "Target = model with one box removed; `fast` compares the whole map again (there are no incremental "
-             "cycles yet, so the live issue's <= 20 ms target for 1024 racks is not measured here).", "",
-             "| racks | fast median [ms] | peak RSS [MiB] | changes found / clusters explained / clusters |",
-             "|---|---|---|---|"]
+             "Target = model with one box removed. Full: `fast` (`detect`) compares the whole map again. Incremental: "
+             "the live detector's cycle (`IncrementalDetector::update`, `scd_bench_incremental`, liboctomap trees, median "
+             "of %d): the map before the change (the model) compared, then only the leaves near the changed box, grown "
+             "to the leaves straddling it in both trees as the builder's `octomap_changes` sends it, and all "
+             "inconsistent cells re-clustered; same clusters = identical to a full comparison of the pair on the same "
+             "trees. Issue 13's target: a 1-box change on 1024 racks re-compared in <= 20 ms." % FAST_REPEAT, "",
+             "| racks | full, fast median [ms] | incremental median [ms] | full / incremental | re-compared box [m] "
+             "| same clusters | peak RSS of the full run [MiB] | changes found / clusters explained / clusters |",
+             "|---|---|---|---|---|---|---|---|"]
     for row in one_box:
-        lines.append("| %d | %.1f | %.0f | %d / %d / %d |" % (row["racks"], 1e3 * row["fast_s"], row["rss"], *row["match"]))
+        inc = row["incremental"]
+        box = " x ".join("%.2f" % (hi - lo) for lo, hi in zip(inc["box_min"], inc["box_max"]))
+        lines.append("| %d | %.1f | %.2f | %.0fx | %s | %s | %.0f | %d / %d / %d |" % (
+            row["racks"], 1e3 * row["fast_s"], 1e3 * inc["incremental_s"], row["fast_s"] / inc["incremental_s"], box,
+            "yes" if inc["same"] and inc["incremental"] else "NO", row["rss"], *row["match"]))
     return lines
 
 

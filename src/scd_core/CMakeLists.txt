@@ -91,6 +91,8 @@ target_link_libraries(scd_build_octree scd_bag_reader)
 # workspace root) and the built-tree check against scenario_sim's truth (the pipeline rostest).
 add_executable(scd_bench_scenes bench/detector/make_scenes.cpp bench/detector/synthetic_scene.cpp)
 target_link_libraries(scd_bench_scenes ${PROJECT_NAME})
+add_executable(scd_bench_incremental bench/detector/incremental_cycle.cpp)
+target_link_libraries(scd_bench_incremental scd_builder)
 add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/builder_cases.cpp
   src/builder/bench/pcd_xyz.cpp src/builder/bench/synthetic_rack.cpp src/builder/bench/tree_agreement.cpp)
 target_link_libraries(bench_builder scd_builder)
@@ -99,7 +101,7 @@ target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
 add_executable(octree_truth_iou src/builder/truth_iou_main.cpp)
 target_link_libraries(octree_truth_iou ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS bench_builder octree_flips octree_truth_iou scd_bench_scenes scd_build_octree scd_builder ${PROJECT_NAME} scd_detect
+install(TARGETS bench_builder octree_flips octree_truth_iou scd_bench_incremental scd_bench_scenes scd_build_octree scd_builder ${PROJECT_NAME} scd_detect
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
