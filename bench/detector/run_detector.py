@@ -155,20 +155,23 @@ def memory_section(rows):
              "the model tree (its own count: 16 bytes a node, 64 per inner node; the heap takes ~1.7x that in malloc "
              "chunks), ours = `CompactOcTree::memoryUsage()` of the same tree (9 bytes a node: what `detect` holds, "
              "`--trees compact`, the default); .bt = the model's file. Whole `detect` process (model and target loaded, "
-             "plus the comparison): peak RSS with liboctomap's trees (`--trees octomap`, one run) and with ours; the "
-             "clusters of both are compared.", "",
+             "plus the comparison): peak RSS with liboctomap's trees (`--trees octomap`, one run: its cycle is one run, "
+             "ours the median above) and with ours; the clusters of both are compared.", "",
              "| racks | rack face [m^2] | tree nodes | liboctomap tree [MiB] | liboctomap [KiB/m^2] | ours: compact tree "
              "[MiB] | ours [KiB/m^2] | .bt [KiB/m^2] | detect peak RSS, liboctomap trees [MiB] | detect peak RSS, ours "
-             "[MiB] | ours, peak [KiB/m^2] | load both trees, liboctomap / ours [s] | same clusters |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "[MiB] | ours, peak [KiB/m^2] | load both trees, liboctomap / ours [s] | fast cycle, liboctomap / ours [ms] "
+             "| same clusters |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         face = row["stats"]["rack_face_m2"]
         mem = row["stats"]["memory_usage_bytes"]
         compact = row["stats"]["compact_bytes"]
-        lines.append("| %d | %.0f | %d | %.0f | %.0f | %.0f | %.0f | %.1f | %.0f | %.0f | %.0f | %.1f / %.1f | %s |" % (
+        lines.append("| %d | %.0f | %d | %.0f | %.0f | %.0f | %.0f | %.1f | %.0f | %.0f | %.0f | %.1f / %.1f | %.1f / %.1f "
+                     "| %s |" % (
             row["racks"], face, row["stats"]["nodes"], mem / 2 ** 20, mem / 1024 / face, compact / 2 ** 20,
             compact / 1024 / face, row["size_mb"] * 1e6 / 1024 / face, row["octomap_rss"], row["fast_rss"],
-            row["fast_rss"] * 1024 / face, row["octomap_load_s"], row["load_s"], "yes" if row["octomap_same"] else "NO"))
+            row["fast_rss"] * 1024 / face, row["octomap_load_s"], row["load_s"], 1e3 * row["octomap_s"],
+            1e3 * row["fast_s"], "yes" if row["octomap_same"] else "NO"))
     return lines
 
 

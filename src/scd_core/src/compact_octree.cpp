@@ -1,6 +1,5 @@
 #include "scd_core/compact_octree.h"
 
-#include <algorithm>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -123,7 +122,11 @@ private:
     float best = -std::numeric_limits<float>::max();
     const CompactOcTreeNode& node = nodes_[index];
     for (int i = 0; i < __builtin_popcount(node.children); ++i)
-      best = std::max(best, nodes_[node.first_child + i].log_odds);
+    {
+      const float value = nodes_[node.first_child + i].log_odds;  // a copy: the member is unaligned
+      if (value > best)
+        best = value;
+    }
     return best;
   }
 
