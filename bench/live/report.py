@@ -6,6 +6,9 @@ Usage: report.py --view-added A.json --view-removed R.json --record live.json --
 A change is reported by the first "detected" update that names it: the removed object by its
 attribution's object_id, the added one as an exceeding update within --match-m of its centre.
 Delay = index of the last frame played when the update arrived - index of the first-view frame.
+--walker-bounds x0,y0,z0,x1,y1,z1: the space a walking person swept (bench/live/add_walker.py);
+every "detected" update with its centre within --walker-margin-m of it is the person's (target 0).
+--title: the section heading (several passes in one file).
 """
 import argparse
 import bisect
@@ -42,6 +45,9 @@ def main():
     p.add_argument("--match-m", type=float, default=0.3)
     p.add_argument("--settings", default="")
     p.add_argument("--rate-hz", type=float, default=0.0, help="detector max rate (cycle budget 1/rate)")
+    p.add_argument("--title", default="Live pass: first view to World Model update")
+    p.add_argument("--walker-bounds", default="", help="x0,y0,z0,x1,y1,z1 [m] swept by a walking person")
+    p.add_argument("--walker-margin-m", type=float, default=0.1)
     a = p.parse_args()
     added, removed = json.load(open(a.view_added)), json.load(open(a.view_removed))
     rec = json.load(open(a.record))
@@ -67,8 +73,20 @@ def main():
     detected = [u for u in updates if u["doc"].get("event") == "detected"]
     cleared = [u for u in updates if u["doc"].get("event") == "cleared"]
     cycles = [c["cycle_s"] for c in rec["cycles"]]
+    walker_lines = []
+    if a.walker_bounds:
+        b = [float(v) for v in a.walker_bounds.split(",")]
+        m = a.walker_margin_m
+        inside = [u for u in detected if all(b[i] - m <= u["doc"]["center"][i] <= b[3 + i] + m for i in range(3))]
+        holds &= not inside
+        walker_lines = [
+            "Walking person (1.2 m/s through the aisle, swept space %s m): **%d** World Model updates within "
+            "%.2f m of it (target 0)%s." % (
+                a.walker_bounds, len(inside), m, ": " + "; ".join(u["doc"].get("text", "") for u in inside) if inside else ""),
+            "",
+        ]
     lines = [
-        "# Live pass: first view to World Model update",
+        "# " + a.title,
         "",
         "Written by `bench/run_live.sh` (`make bench`). " + a.settings,
         "",
@@ -80,6 +98,7 @@ def main():
         "removed box, the same pass in the scene before the change). Report frame: the last frame "
         "played when the update arrived (simulated time)." % added["min_pixels"],
         "",
+    ] + walker_lines + [
         "World Model updates: %d detected, %d cleared (the pass has 2 real changes):" % (len(detected), len(cleared)),
         "",
     ] + ["- frame %d, #%s %s: %s" % (frame_at(stamps, u["received_s"]), u["doc"].get("seq"), u["doc"]["event"],
