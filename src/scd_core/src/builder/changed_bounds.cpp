@@ -13,6 +13,9 @@ namespace
 // Ray walks may step one voxel past their end at floating-point ties, and the integrator casts to
 // voxel centres, not to the points: a little more than that, so the box surely holds every update.
 constexpr int kMarginVoxels = 2;
+// Boxes are widened to multiples of this many voxels, so nodes this small never straddle them and
+// the walks stop above them (on a VGA frame's box at 2 cm: microseconds instead of ~0.3 ms).
+constexpr unsigned kAlignVoxels = 8;
 
 /** A node's cube in keys: first key per axis and edge length. */
 struct Cube
@@ -59,8 +62,8 @@ void growOver(const octomap::OcTree& tree, const octomap::OcTreeNode* node, cons
     }
     return;
   }
-  if (cube.size <= 2)
-    return;  // single voxels below never straddle
+  if (cube.size / 2 <= kAlignVoxels)
+    return;  // children this small never straddle an aligned box
   for (unsigned pos = 0; pos < 8; ++pos)
     if (tree.nodeChildExists(node, pos))
       growOver(tree, tree.getNodeChild(node, pos), cube.child(pos), box, out);
@@ -102,8 +105,14 @@ KeyBounds KeyBounds::unite(const KeyBounds& a, const KeyBounds& b)
 KeyBounds growToLeaves(const octomap::OcTree& tree, const KeyBounds& box)
 {
   KeyBounds out = box;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    out.lo[a] = static_cast<octomap::key_type>(out.lo[a] & ~(kAlignVoxels - 1));
+    out.hi[a] = static_cast<octomap::key_type>(out.hi[a] | (kAlignVoxels - 1));
+  }
+  const KeyBounds aligned = out;
   if (tree.getRoot())
-    growOver(tree, tree.getRoot(), Cube{ { 0, 0, 0 }, 1u << 16 }, box, &out);
+    growOver(tree, tree.getRoot(), Cube{ { 0, 0, 0 }, 1u << 16 }, aligned, &out);
   return out;
 }
 
@@ -129,22 +138,27 @@ void ChangedBoundsTracker::beforeScan(const octomap::Pointcloud& points_world, c
   pending_valid_ = false;
   if (!std::isfinite(origin.x()) || !std::isfinite(origin.y()) || !std::isfinite(origin.z()))
     return;  // integrate() refuses it and leaves the tree alone
-  double lo[3] = { origin.x(), origin.y(), origin.z() }, hi[3] = { lo[0], lo[1], lo[2] };
+  float lo[3] = { origin.x(), origin.y(), origin.z() }, hi[3] = { lo[0], lo[1], lo[2] };
   const double range = config.sensor_model.max_range_m;
-  const double limit = 32768.0 * tree.getResolution();  // the tree's coordinate range
+  const float range2 = float(range * range);
+  const float limit = float(32768.0 * tree.getResolution());  // the tree's coordinate range
   for (const octomap::point3d& p : points_world)
   {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()) || std::fabs(p.x()) >= limit ||
-        std::fabs(p.y()) >= limit || std::fabs(p.z()) >= limit)
-      continue;  // skipped by the integrator too
+    // false for NaN and inf too: points the integrator skips as well
+    if (!(std::fabs(p.x()) < limit && std::fabs(p.y()) < limit && std::fabs(p.z()) < limit))
+      continue;
     octomap::point3d end = p;
-    const double length = (p - origin).norm();
-    if (range >= 0.0 && length > range)
-      end = origin + (p - origin) * float(range / length);
+    if (range >= 0.0)
+    {
+      const octomap::point3d d = p - origin;
+      const float length2 = d.x() * d.x() + d.y() * d.y() + d.z() * d.z();
+      if (length2 > range2)
+        end = origin + d * float(range / std::sqrt(double(length2)));
+    }
     for (unsigned a = 0; a < 3; ++a)
     {
-      lo[a] = std::min(lo[a], double(end(a)));
-      hi[a] = std::max(hi[a], double(end(a)));
+      lo[a] = std::min(lo[a], end(a));
+      hi[a] = std::max(hi[a], end(a));
     }
   }
   const double factor = 1.0 / tree.getResolution();

@@ -106,7 +106,7 @@ TEST(ChangedBounds, EveryChangedLeafIsInsideTheReportedBoxes)
   EXPECT_GT(coarse_changed, 100u);  // pruning and expansion happened: the growth is exercised
 }
 
-TEST(ChangedBounds, GrowsToStraddlingLeavesOnly)
+TEST(ChangedBounds, GrowsToStraddlingLeavesAndWholeBlocksOnly)
 {
   octomap::OcTree tree(0.1);
   // One pruned 8x8x8 leaf (keys 32768..32775 on each axis) and a single voxel far off.
@@ -123,9 +123,9 @@ TEST(ChangedBounds, GrowsToStraddlingLeavesOnly)
     EXPECT_EQ(grown.hi[a], 32775);
   }
   const sb::KeyBounds around{ octomap::OcTreeKey(32790, 32790, 32790), octomap::OcTreeKey(32810, 32810, 32810) };
-  const sb::KeyBounds same = sb::growToLeaves(tree, around);
-  EXPECT_EQ(same.lo, around.lo);
-  EXPECT_EQ(same.hi, around.hi);
+  const sb::KeyBounds same = sb::growToLeaves(tree, around);  // only widened to 8-voxel blocks
+  EXPECT_EQ(same.lo, octomap::OcTreeKey(32784, 32784, 32784));
+  EXPECT_EQ(same.hi, octomap::OcTreeKey(32815, 32815, 32815));
 }
 
 TEST(ChangedBounds, MarkAllAndScansOutsideTheCropBox)

@@ -64,7 +64,7 @@ private:
   bool all_ = false;
 };
 
-/** The leaves of `tree` straddling `box` (overlapping it, not inside it), united with it. */
+/** `box` widened to whole 8-voxel blocks, united with the leaves of `tree` straddling that. */
 KeyBounds growToLeaves(const octomap::OcTree& tree, const KeyBounds& box);
 
 /** The box's voxels in metres: from the lowest voxel's lower corner to the highest's upper [m]. */
