@@ -60,9 +60,11 @@ add_library(scd_builder
   src/builder/changed_bounds.cpp
   src/builder/depth_to_points.cpp
   src/builder/fast_integrator.cpp
+  src/builder/fast_integrator_depth.cpp
   src/builder/integrator_config.cpp
   src/builder/morton_update.cpp
   src/builder/packed_cloud.cpp
+  src/builder/projective_pass.cpp
   src/builder/searchable_space.cpp
   src/builder/yaml_param_source.cpp
 )
@@ -94,7 +96,7 @@ target_link_libraries(scd_bench_scenes ${PROJECT_NAME})
 add_executable(scd_bench_incremental bench/detector/incremental_cycle.cpp)
 target_link_libraries(scd_bench_incremental scd_builder)
 add_executable(bench_builder src/builder/bench/bench_builder.cpp src/builder/bench/builder_cases.cpp
-  src/builder/bench/pcd_xyz.cpp src/builder/bench/synthetic_rack.cpp src/builder/bench/tree_agreement.cpp)
+  src/builder/bench/pcd_xyz.cpp src/builder/bench/projective_cases.cpp src/builder/bench/synthetic_rack.cpp src/builder/bench/tree_agreement.cpp)
 target_link_libraries(bench_builder scd_builder)
 add_executable(octree_flips src/builder/bench/octree_flips.cpp)
 target_link_libraries(octree_flips ${OCTOMAP_LIBRARIES})
@@ -147,6 +149,7 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_morton_update.cpp
     test/builder/test_packed_cloud.cpp
     test/builder/test_pose_jump_gate.cpp
+    test/builder/test_projective_integration.cpp
   )
   target_compile_definitions(scd_test_builder_core PRIVATE
     SCD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/../../config")

@@ -13,6 +13,8 @@
 
 #include "morton_drain.h"
 #include "morton_update.h"
+#include "point_key.h"
+#include "projective_pass.h"
 #include "ray_caster.h"
 #include "voxel_marks.h"
 
@@ -31,27 +33,6 @@ constexpr std::size_t kRaysPerChunk = 2048;
 bool finite(const octomap::point3d& p)
 {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
-}
-
-/**
- * OcTree::coordToKeyChecked (max depth) inline, with its arithmetic, so the same keys: the library
- * call per axis and point was most of the time spent preparing. Also false for NaN and inf.
- * @param factor  1 / resolution, computed as liboctomap does
- */
-inline bool pointKey(double factor, const octomap::point3d& p, octomap::OcTreeKey* k)
-{
-  constexpr double kHalfRange = 32768.;  // tree_max_val at depth 16
-  bool inside = true;
-  for (unsigned i = 0; i < 3; ++i)
-  {
-    const double scaled = factor * double(p(i));
-    // floor(scaled) in [-half, half) is scaled in [-half, half); NaN fails both.
-    inside = inside && scaled >= -kHalfRange && scaled < kHalfRange;
-    // floor without the library's general expansion: truncate, then one down for negative fractions.
-    const int truncated = inside ? int(scaled) : 0;
-    (*k)[i] = octomap::key_type(truncated - int(double(truncated) > scaled) + int(kHalfRange));
-  }
-  return inside;
 }
 
 void grow(octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, const octomap::OcTreeKey& k)
@@ -465,7 +446,7 @@ void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* st
 }  // namespace
 
 FastIntegrator::FastIntegrator(const IntegratorConfig& config)
-  : config_(config), grid_(new VoxelMarkGrid), buffers_(new ScanBuffers)
+  : config_(config), grid_(new VoxelMarkGrid), buffers_(new ScanBuffers), projective_(new ProjectivePass)
 {
   config_.validate();
 }

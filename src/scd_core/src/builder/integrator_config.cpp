@@ -71,7 +71,8 @@ std::string IntegratorConfig::toString() const
   out << "resolution " << resolution_m << " m, hit " << sensor_model.prob_hit << ", miss " << sensor_model.prob_miss
       << ", clamp [" << sensor_model.clamp_min << ", " << sensor_model.clamp_max << "], max_range "
       << (sensor_model.max_range_m < 0 ? std::string("unlimited") : std::to_string(sensor_model.max_range_m) + " m")
-      << ", threads " << num_threads << ", carve stop " << carve_stop_before_endpoint_m << " m, crop ";
+      << ", threads " << num_threads << ", "
+      << (scheme == IntegrationScheme::kProjective ? "projective" : "ray cast") << ", carve stop " << carve_stop_before_endpoint_m << " m, crop ";
   if (crop)
     out << "[" << crop->min.x() << ", " << crop->min.y() << ", " << crop->min.z() << "] .. [" << crop->max.x() << ", "
         << crop->max.y() << ", " << crop->max.z() << "] m";

@@ -31,6 +31,7 @@
 #include <octomap/OcTree.h>
 #include <octomap/Pointcloud.h>
 
+#include "scd_core/builder/depth_frame.h"
 #include "scd_core/builder/integrator_config.h"
 
 namespace spatial_change_detection
@@ -64,6 +65,7 @@ struct CellChange
 
 class VoxelMarkGrid;
 struct ScanBuffers;
+class ProjectivePass;
 
 /** Integrates point clouds into an OcTree. Not thread-safe; one instance per tree. */
 class FastIntegrator
@@ -97,12 +99,25 @@ public:
   IntegrationStats integrate(const octomap::Pointcloud& points_world, const octomap::point3d& origin,
                              octomap::OcTree& tree, std::vector<CellChange>* changes = nullptr);
 
+  /**
+   * Integrates one depth frame (an organised cloud). With config().scheme == kRayCast the same as
+   * integrate() of the frame's points; with kProjective the endpoint voxels are occupied as there,
+   * and the voxels of the view in front of their pixel's depth free (IntegrationScheme). The
+   * timing fields: prepare = image to keys and occupied codes, cast = the projection pass,
+   * sort = merging, update = the tree.
+   * @throws std::invalid_argument as integrate(), or if frame.validate() does.
+   */
+  IntegrationStats integrate(const DepthFrame& frame, octomap::OcTree& tree, std::vector<CellChange>* changes = nullptr);
+
   const IntegratorConfig& config() const { return config_; }
 
 private:
   IntegratorConfig config_;
   std::unique_ptr<VoxelMarkGrid> grid_;   // reused between scans to avoid reallocating
   std::unique_ptr<ScanBuffers> buffers_;  // likewise: key lists, free lists, update codes
+  std::unique_ptr<ProjectivePass> projective_;  // likewise, for depth frames
+  octomap::Pointcloud frame_points_;             // a depth frame's points in the tree's frame
+  std::vector<std::uint64_t> occupied_codes_, free_codes_, frame_codes_;
 };
 
 }  // namespace builder

@@ -40,6 +40,13 @@ struct SensorModelConfig
   double max_range_m = -1.;  ///< rays are cut here; endpoints beyond are not occupied; < 0: unlimited
 };
 
+/** How a depth frame's free space is found. */
+enum class IntegrationScheme
+{
+  kRayCast,    ///< one ray walk per endpoint voxel: the same tree as insertPointCloud(discretize = true)
+  kProjective  ///< each voxel of the view projected into the depth image once (not bit-identical)
+};
+
 /** Everything the integrator needs to know; the defaults are octomap_server's. */
 struct IntegratorConfig
 {
@@ -55,6 +62,13 @@ struct IntegratorConfig
    * neighbourhood. 0 = liboctomap's insertPointCloud. Rays cut at max_range are not shortened.
    */
   double carve_stop_before_endpoint_m = 0.;
+  /**
+   * Used by integrate(DepthFrame) only; point clouds without their image are always ray cast.
+   * kProjective marks a voxel free if its centre lies in front of its pixel's depth by more than
+   * half a voxel (plus carve_stop_before_endpoint_m), which costs one projection per voxel of the
+   * view instead of ~15 ray crossings; IoU against the ray-cast tree in bench/results/builder.md.
+   */
+  IntegrationScheme scheme = IntegrationScheme::kRayCast;
 
   /** @throws std::invalid_argument naming the first bad field and why. */
   void validate() const;

@@ -5,6 +5,7 @@
 // Usage: bench_builder [--frames N] [--plain-frames M] [--out FILE]
 //          [--real-pcd XYZ.pcd --real-name NAME | --real-absent WHY]
 //        bench_builder --profile WxH --resolution R [--scene rack|aisle|real] [--frames N] [--threads T]
+//          [--scheme raycast|projective]
 //          ours only on one case, with per-stage medians (for perf / callgrind runs)
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,7 @@ struct Options
   int profile_w = 0, profile_h = 0;  // > 0: profile mode
   double resolution = 0.02;
   int threads = 1;
+  bool projective = false;  // --scheme projective: the frames' images through integrate(DepthFrame)
 };
 
 Options parse(int argc, char** argv)
@@ -56,6 +58,8 @@ Options parse(int argc, char** argv)
       std::sscanf(v.c_str(), "%dx%d", &o.profile_w, &o.profile_h);
     else if (key == "--resolution")
       o.resolution = std::atof(v.c_str());
+    else if (key == "--scheme")
+      o.projective = v == "projective";
     else if (key == "--threads")
       o.threads = std::max(1, std::atoi(v.c_str()));
     else
@@ -95,6 +99,15 @@ int profile(const Options& o)
   sb::IntegratorConfig c;
   c.resolution_m = o.resolution;
   c.num_threads = o.threads;
+  if (o.projective)
+  {
+    if (o.scene == "real")
+    {
+      std::cerr << "bench_builder: --scheme projective needs a rendered scene (the real PCD has no image)\n";
+      return 2;
+    }
+    c.scheme = sb::IntegrationScheme::kProjective;
+  }
   std::puts(profileLine(fs, c).c_str());
   return 0;
 }
@@ -106,12 +119,16 @@ int main(int argc, char** argv)
   if (o.profile_w > 0)
     return profile(o);
   std::vector<Row> rows;
-  std::vector<Frame> aisle;
+  std::vector<Frame> aisle, rack_vga;
+  LibTrees rack_lib;
   for (auto wh : { std::make_pair(640, 480), std::make_pair(320, 240) })
   {
-    const std::vector<Frame> rack = frames("rack", wh.first, wh.second, o.run.frames, "");
+    std::vector<Frame> rack = frames("rack", wh.first, wh.second, o.run.frames, "");
+    const bool vga = wh.first == 640;
     for (double res : { 0.02, 0.05 })
-      rows.push_back(runCase("rack", rack, wh.first, wh.second, res, o.run));
+      rows.push_back(runCase("rack", rack, wh.first, wh.second, res, o.run, vga && res == 0.02 ? &rack_lib : nullptr));
+    if (vga)
+      rack_vga = std::move(rack);
   }
   aisle = frames("aisle", 640, 480, o.run.frames, "");
   LibTrees aisle_lib;
@@ -125,7 +142,10 @@ int main(int argc, char** argv)
   }
   else
     real_note = "Real frame: not measured (" + (o.real_absent.empty() ? std::string("no --real-pcd") : o.real_absent) + ").";
-  const std::string md = timingTable(rows, o.run, real_note) + "\n" + rayCapSection(aisle, aisle_lib, o.run);
+  const std::vector<ProjectiveCase> projective = { { "rack", &rack_vga, rack_lib.discrete.get(), std::nullopt },
+                                                   { "aisle 3-4 m", &aisle, aisle_lib.discrete.get(), std::nullopt } };
+  const std::string md = timingTable(rows, o.run, real_note) + "\n" + rayCapSection(aisle, aisle_lib, o.run) + "\n" +
+                         projectiveSection(projective, o.run);
   std::cout << md;
   if (!o.out.empty())
     std::ofstream(o.out) << md;

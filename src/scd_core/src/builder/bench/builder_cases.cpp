@@ -216,7 +216,9 @@ std::string profileLine(const std::vector<Frame>& frames, const sb::IntegratorCo
   for (const Frame& f : frames)
   {
     const auto t0 = std::chrono::steady_clock::now();
-    s = integrator.integrate(f.points, f.origin, *tree);
+    // Projective needs the image; the ray-cast profile stays on the points as the node's clouds are.
+    s = c.scheme == sb::IntegrationScheme::kProjective ? integrator.integrate(f.view(), *tree)
+                                                         : integrator.integrate(f.points, f.origin, *tree);
     total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     prep.push_back(s.prepare_ms);
     cast.push_back(s.cast_ms);

@@ -7,6 +7,7 @@
 #define SCD_CORE_BENCH_BUILDER_CASES_H
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,18 @@ std::string timingTable(const std::vector<Row>& rows, const CaseOptions& o, cons
 
 /** No cap vs the searchable box + margin as crop vs a max range, on the aisle frames at 2 cm. */
 std::string rayCapSection(const std::vector<Frame>& aisle, const LibTrees& lib, const CaseOptions& o);
+
+/** A scene for the projective section: its depth frames and liboctomap's discretized tree of them. */
+struct ProjectiveCase
+{
+  std::string scene;
+  const std::vector<Frame>* frames;
+  const octomap::OcTree* discrete;
+  std::optional<spatial_change_detection::builder::AxisBox> crop;  ///< both schemes' crop box
+};
+
+/** Ray cast vs projective on each case's depth frames: ms per frame, and the projective tree's IoU vs discretize. */
+std::string projectiveSection(const std::vector<ProjectiveCase>& cases, const CaseOptions& o);
 
 /** Ours only: total and per-stage medians over frames, and the last frame's work counts. */
 std::string profileLine(const std::vector<Frame>& frames, const spatial_change_detection::builder::IntegratorConfig& c);

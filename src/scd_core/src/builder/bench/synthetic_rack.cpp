@@ -88,6 +88,16 @@ Frame render(const std::vector<Box>& boxes, const octomap::point3d& origin, cons
   std::mt19937 rng(seed);
   std::normal_distribution<float> unit(0.f, 1.f);
   f.points.reserve(std::size_t(width) * height);
+  f.depth_m.assign(std::size_t(width) * height, std::numeric_limits<float>::quiet_NaN());
+  f.image.intrinsics = { width, height, fx, fy, width / 2.0 - 0.5, height / 2.0 - 0.5 };
+  f.image.step_bytes = std::size_t(width) * sizeof(float);
+  f.image.origin = origin;
+  for (unsigned i = 0; i < 3; ++i)
+  {
+    f.image.rotation[i][0] = right(i);  // optical x
+    f.image.rotation[i][1] = down(i);   // optical y
+    f.image.rotation[i][2] = fwd(i);    // optical z
+  }
   for (int v = 0; v < height; ++v)
     for (int u = 0; u < width; ++u)
     {
@@ -98,6 +108,7 @@ Frame render(const std::vector<Box>& boxes, const octomap::point3d& origin, cons
         continue;  // out of the sensor's range: no return
       z += (0.0012f + 0.0019f * (z - 0.4f) * (z - 0.4f)) * unit(rng);
       f.points.push_back(f.origin + ray * z);
+      f.depth_m[std::size_t(v) * width + u] = z;
     }
   return f;
 }

@@ -6,15 +6,29 @@
 #ifndef SCD_CORE_BENCH_SYNTHETIC_RACK_H
 #define SCD_CORE_BENCH_SYNTHETIC_RACK_H
 
+#include <vector>
+
 #include <octomap/Pointcloud.h>
+
+#include "scd_core/builder/depth_frame.h"
 
 namespace bench
 {
-/** A camera frame: the cloud in the world frame and the sensor origin. */
+/** A camera frame: the cloud in the world frame and the sensor origin; rendered frames also keep their image. */
 struct Frame
 {
   octomap::Pointcloud points;
   octomap::point3d origin;
+  std::vector<float> depth_m;  ///< z-depth per pixel, NaN = no return (empty for a real frame)
+  spatial_change_detection::builder::DepthFrame image;  ///< points to depth_m (rebind after copying: view())
+
+  /** The depth frame over this frame's own depth_m. */
+  spatial_change_detection::builder::DepthFrame view() const
+  {
+    spatial_change_detection::builder::DepthFrame f = image;
+    f.depth_m = depth_m.data();
+    return f;
+  }
 };
 
 /**

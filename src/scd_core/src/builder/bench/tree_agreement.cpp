@@ -1,5 +1,10 @@
 #include "tree_agreement.h"
 
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
+#include <vector>
+
 namespace bench
 {
 namespace
@@ -44,6 +49,55 @@ Agreement compareInBox(const octomap::OcTree& a, const octomap::OcTree& b, const
       }
   r.iou_occupied = iou(occ[2], occ[0], occ[1]);
   r.iou_free = iou(fre[2], fre[0], fre[1]);
+  return r;
+}
+
+namespace
+{
+/** Packed max-depth keys of the tree's occupied and free leaves, sorted. */
+void leafKeys(const octomap::OcTree& t, std::vector<std::uint64_t>* occ, std::vector<std::uint64_t>* fre)
+{
+  for (auto it = t.begin_leafs(), end = t.end_leafs(); it != end; ++it)
+  {
+    std::vector<std::uint64_t>* out = t.isNodeOccupied(*it) ? occ : fre;
+    const unsigned edge = 1u << (t.getTreeDepth() - it.getDepth());
+    // A leaf's key is its centre key; its voxels start edge/2 below it (edge 1: the key itself).
+    const octomap::OcTreeKey k = it.getKey();
+    const unsigned lo[3] = { k[0] - edge / 2, k[1] - edge / 2, k[2] - edge / 2 };
+    for (unsigned z = 0; z < edge; ++z)
+      for (unsigned y = 0; y < edge; ++y)
+        for (unsigned x = 0; x < edge; ++x)
+          out->push_back(std::uint64_t(lo[0] + x) | (std::uint64_t(lo[1] + y) << 16) | (std::uint64_t(lo[2] + z) << 32));
+  }
+  std::sort(occ->begin(), occ->end());
+  std::sort(fre->begin(), fre->end());
+}
+
+std::size_t common(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b)
+{
+  std::size_t n = 0;
+  for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();)
+  {
+    if (a[i] < b[j])
+      ++i;
+    else if (b[j] < a[i])
+      ++j;
+    else
+      ++n, ++i, ++j;
+  }
+  return n;
+}
+}  // namespace
+
+Agreement compareWhole(const octomap::OcTree& a, const octomap::OcTree& b)
+{
+  std::vector<std::uint64_t> occ_a, fre_a, occ_b, fre_b;
+  leafKeys(a, &occ_a, &fre_a);
+  leafKeys(b, &occ_b, &fre_b);
+  Agreement r;
+  r.voxels = occ_a.size() + fre_a.size();
+  r.iou_occupied = iou(common(occ_a, occ_b), occ_a.size(), occ_b.size());
+  r.iou_free = iou(common(fre_a, fre_b), fre_a.size(), fre_b.size());
   return r;
 }
 }  // namespace bench

@@ -23,6 +23,8 @@ struct Agreement
 /** Compares every max-depth voxel whose centre lies in [lo, hi] [m]. */
 Agreement compareInBox(const octomap::OcTree& a, const octomap::OcTree& b, const octomap::point3d& lo,
                        const octomap::point3d& hi);
+/** IoU of the occupied and of the free max-depth voxels of two whole trees (pruned leaves expanded). */
+Agreement compareWhole(const octomap::OcTree& a, const octomap::OcTree& b);
 }  // namespace bench
 
 #endif  // SCD_CORE_BENCH_TREE_AGREEMENT_H
