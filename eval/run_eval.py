@@ -68,9 +68,9 @@ def write_set_report(out, ds, results, by_rule, margin, lines):
               f"(one voxel) {margin:g} m; parameters: {profile}.", ""]
     for rule in RULES:
         lines += [f"### Default parameters, {rule} rule", "", report.headline_table(by_rule[rule]), ""]
-    ceiling = report.ceiling_line(report.one_to_one_ceiling(results))
-    if ceiling:
-        lines += [ceiling, ""]
+    touching = report.touching_line(report.touching_groups(results))
+    if touching:
+        lines += [touching, ""]
     lines += ["### Volume of matched boxes (one-to-one)", "", report.volume_table(scores), ""]
     if ds.with_grid and ds.grid_kind == "real":
         for kind in report.CLASSES:
@@ -132,7 +132,7 @@ def main(argv=None):
             _, results, scores, margin = run_set(pipe, ds, tick)
             write_set_report(args.results, ds, results, scores, margin, lines)
             summary[ds.name] = report.summary_entry(scores, margin, ds.profile,
-                                                    report.one_to_one_ceiling(results))
+                                                    report.touching_groups(results))
             targets.append((ds.name, scores))
     except (ToolError, OSError) as e:
         bar.close()

@@ -70,7 +70,7 @@ def _objects(capture):
 @dataclass
 class MosdPairTruth(PairTruth):
     """PairTruth plus the ambiguous objects (neither changes nor negatives) and, per kind, how
-    many groups of touching changes there are (touching.py: the one-to-one ceiling)."""
+    many groups of touching changes there are (touching.py: the one-to-one reference)."""
 
     ambiguous: list = field(default_factory=list)
     change_groups: dict = field(default_factory=dict)

@@ -89,7 +89,7 @@ def pair_table(pairs, table7=None):
     return _table(header, rows)
 
 
-def one_to_one_ceiling(results):
+def touching_groups(results):
     """{kind: (changed objects, groups of touching ones)} over a real set's pairs, or {} when the
     truth does not know which changes touch (the simulated sets)."""
     out = {}
@@ -101,17 +101,20 @@ def one_to_one_ceiling(results):
     return out
 
 
-def ceiling_line(ceiling):
-    """The eval.md sentence of one_to_one_ceiling (empty when unknown)."""
-    if not ceiling:
+def touching_line(groups):
+    """The eval.md sentence of touching_groups (empty when unknown)."""
+    if not groups:
         return ""
     parts = [f"{kind} {g} groups of {n} objects ({pct(g / n if n else None)})"
-             for kind, (n, g) in ceiling.items()]
-    return ("One-to-one ceiling (changed objects whose changed surfaces touch within one voxel are "
-            "one connected change, so one cluster can match only one of them): " + "; ".join(parts) + ".")
+             for kind, (n, g) in groups.items()]
+    return ("Touching changes (objects whose changed pixels lie within one voxel of another "
+            "changed object's: one connected change, whose cluster centre can lie in one box "
+            "only): " + "; ".join(parts) + ". Groups / objects is about the best one-to-one TPR "
+            "a detector of connected change reaches; not a strict bound, since the octree may "
+            "split a group where the camera never saw the shared surfaces.")
 
 
-def summary_entry(by_rule, margin, profile="", ceiling=None):
+def summary_entry(by_rule, margin, profile="", touching=None):
     """summary.json entry of one data set: default parameters per class under the one-to-one
     rule (top level, as before) and under each rule (``rules``), the prototype, the grid."""
     scores = by_rule["one-to-one"]
@@ -124,9 +127,9 @@ def summary_entry(by_rule, margin, profile="", ceiling=None):
             d = s.as_dict()
             d["volume_error_median"], d["volume_ratio_median"] = volume_errors(s)
             out[kind] = d
-    if ceiling:
-        out["one_to_one_ceiling"] = {k: {"objects": n, "groups": g, "tpr": g / n if n else None}
-                                     for k, (n, g) in ceiling.items()}
+    if touching:
+        out["touching_changes"] = {k: {"objects": n, "groups": g, "groups_per_object": g / n if n else None}
+                                   for k, (n, g) in touching.items()}
     if "prototype" in scores:
         out["prototype_exceeding"] = scores["prototype"]["exceeding"].as_dict()
     points = grid.table9() + grid.real_grid()

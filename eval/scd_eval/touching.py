@@ -1,6 +1,6 @@
-"""How many groups of touching changed objects a pair holds: the most one-to-one matches any
-detector can make that reports connected change (objects whose changed surfaces touch, within
-one voxel, form one connected change and so one cluster, whose centre lies in one box)."""
+"""How many groups of touching changed objects a pair holds: about the most one-to-one matches a
+detector of connected change can make (objects whose changed surfaces touch, within one voxel,
+form one connected change and so one cluster, whose centre lies in one box)."""
 import itertools
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""The one-to-one ceiling: changed objects whose surfaces touch count as one group."""
+"""Touching changes: changed objects whose surfaces touch count as one group."""
 import numpy as np
 
 from scd_eval.touching import connected_groups
