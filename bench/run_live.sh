@@ -65,6 +65,9 @@ live_pass() {
   sleep 5
   bench/live/record_live.py --until-s "$(/usr/bin/python3 -c "print($last_stamp + 3.0)")" --out "$out/record_$name.json" &
   local recorder=$!
+  # The raw cycles too: bench/live/replay_bridge.py re-runs the bridge on them with other settings.
+  rosbag record -q -O "$out/inconsistencies_$name.bag" /detector/inconsistencies >"$out/rosbag_$name.log" 2>&1 &
+  pids+=($!)
   roslaunch launch/build_octree.launch bag:="$bag" resolution:=0.02 config:="$out/builder.yaml" exit_at_end:=true >"$out/builder_$name.log" 2>&1 &
   pids+=($!)
   wait "$recorder"

@@ -25,6 +25,7 @@ dedup_max_missed_cycles: 0        # cycles it may be absent before a "cleared" d
 # --- confirmation before the first update (live detection: no update for a flicker) -----------------
 report_min_cycles: 3              # an inconsistency is reported once seen in this many consecutive cycles (1 = at once)
 report_min_age_s: 0.0             # ... spanning at least this long between its first and latest cycle [s]
+report_ungrown_min_cycles: 10     # ... this many if its cluster never grew after its first cycle (a glimpse, e.g. a person walking into the view); 0 = off; off when report_min_cycles is 1
 
 # --- applying confirmed updates to the World Model ------------------------------------------------------
 apply_updates: false              # write a new World Model version for confirmed updates

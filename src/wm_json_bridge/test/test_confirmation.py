@@ -1,12 +1,18 @@
-"""Confirmation before the first report (report_min_cycles, report_min_age_s): no flicker updates."""
+"""Confirmation before the first report (report_min_cycles, report_min_age_s,
+report_ungrown_min_cycles): no flicker updates, no updates for a person walking by."""
+
+import dataclasses
 
 from wm_json_bridge.bridge import Bridge
 from wm_json_bridge.config import BridgeConfig
 
+from test_attribution import det
 from test_bridge import GONE_B3, NEW_L0, cycle, events
 
 
 def make(tmp_path, example_path, **kw):
+    # The older tests repeat one unchanging detection; the growth rule has its own tests below.
+    kw.setdefault("report_ungrown_min_cycles", 0)
     return Bridge(BridgeConfig(model_path=example_path, journal_path=str(tmp_path / "j.jsonl"), **kw))
 
 
@@ -59,3 +65,52 @@ def test_a_confirmed_change_survives_a_restart_without_clear_or_repeat(tmp_path,
 def test_one_cycle_config_reports_at_once(tmp_path, example_path):
     b = make(tmp_path, example_path, report_min_cycles=1)
     assert [len(d) for d in run(b, [[NEW_L0]])] == [1]
+
+
+def grown(detection, factor):
+    return dataclasses.replace(detection, volume_m3=detection.volume_m3 * factor)
+
+
+def test_default_holds_an_unchanging_cluster_for_ten_cycles():
+    assert BridgeConfig().report_ungrown_min_cycles == 10
+
+
+def test_a_cluster_that_never_grows_waits_for_the_ungrown_count(tmp_path, example_path):
+    # A person glimpsed at the edge of the view: the same cells for four cycles, then carved free.
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=6)
+    assert sum(len(d) for d in run(b, [[NEW_L0]] * 4 + [[]] * 2)) == 0
+    b2 = make(tmp_path / "b2", example_path, report_ungrown_min_cycles=6)
+    assert [len(d) for d in run(b2, [[NEW_L0]] * 7)] == [0, 0, 0, 0, 0, 1, 0]
+
+
+def test_a_growing_cluster_is_reported_at_report_min_cycles(tmp_path, example_path):
+    # A box coming into view: each frame adds cells to its cluster.
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=10)
+    docs = run(b, [[NEW_L0], [grown(NEW_L0, 1.5)], [grown(NEW_L0, 2.0)], [grown(NEW_L0, 2.0)]])
+    assert [len(d) for d in docs] == [0, 0, 1, 0]
+
+
+def test_a_shrinking_cluster_does_not_count_as_grown(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=5)
+    docs = run(b, [[NEW_L0], [grown(NEW_L0, 0.9)], [grown(NEW_L0, 0.8)], [grown(NEW_L0, 0.8)], [grown(NEW_L0, 0.8)]])
+    assert [len(d) for d in docs] == [0, 0, 0, 0, 1]
+
+
+def test_growth_is_per_candidate(tmp_path, example_path):
+    far = det(NEW_L0.kind, (0.75, 0.6, 0.45), (0.1, 0.1, 0.08))
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=10)
+    docs = run(b, [[NEW_L0, far], [grown(NEW_L0, 1.5), far], [grown(NEW_L0, 1.5), far]])
+    assert [len(d) for d in docs] == [0, 0, 1]
+    assert docs[2][0]["center"] == list(NEW_L0.center)
+
+
+def test_one_cycle_config_ignores_the_growth_rule(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_min_cycles=1, report_ungrown_min_cycles=10)
+    assert [len(d) for d in run(b, [[NEW_L0]])] == [1]
+
+
+def test_negative_ungrown_count_is_rejected():
+    import pytest
+
+    with pytest.raises(ValueError, match="report_ungrown_min_cycles"):
+        BridgeConfig(report_ungrown_min_cycles=-1).validate()

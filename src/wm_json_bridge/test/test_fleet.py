@@ -114,7 +114,7 @@ def test_sources_holders_and_tombstones_survive_a_restart(tmp_path, example_path
 
 
 def test_each_robot_confirms_on_its_own_cycles(tmp_path, example_path):
-    b = make(tmp_path, example_path, report_min_cycles=2)
+    b = make(tmp_path, example_path, report_min_cycles=2, report_ungrown_min_cycles=0)  # one repeated cluster
     # Two robots seeing it once each is no confirmation: a flicker in each map.
     assert run(b, "robot_1", 1, [GONE_B3]) == []
     assert run(b, "robot_2", 1.1, [GONE_B3]) == []

@@ -52,6 +52,10 @@ class BridgeConfig:
     report_min_cycles: int = 3
     #: ... and over at least this much stamp time between its first and latest cycle [s].
     report_min_age_s: float = 0.0
+    #: ... and in at least this many when its cluster never grew after its first cycle (a glimpse
+    #: the map keeps unchanged, like a person walking into the view; confirmation.py); 0 = off,
+    #: and off when report_min_cycles is 1. 10: on the live bench's walking-person pass 6 suffice.
+    report_ungrown_min_cycles: int = 10
     #: Apply confirmed updates to the World Model and write each new version to a file.
     apply_updates: bool = False
     #: An update is confirmed once its inconsistency was seen in this many cycles.
@@ -91,6 +95,7 @@ class BridgeConfig:
         _check(self.dedup_max_missed_cycles >= 0, "dedup_max_missed_cycles must be >= 0")
         _check(self.confirm_cycles >= 1, "confirm_cycles must be >= 1")
         _check(self.report_min_cycles >= 1, "report_min_cycles must be >= 1")
+        _check(self.report_ungrown_min_cycles >= 0, "report_ungrown_min_cycles must be >= 0")
         _check(
             math.isfinite(self.report_min_age_s) and self.report_min_age_s >= 0,
             "report_min_age_s must be finite and >= 0, got %r" % self.report_min_age_s,

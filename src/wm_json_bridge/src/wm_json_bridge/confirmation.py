@@ -7,6 +7,12 @@ reach the bridge's tracker (and so the journal) only once it has been seen in
 ``report_min_cycles`` consecutive cycles spanning at least ``report_min_age_s`` of stamp time.
 After that every detection of it passes, so the tracker sees an unbroken track; when it goes away
 the candidate ends, and the tracker clears the track as before.
+
+``report_ungrown_min_cycles`` (0 = off; ignored when ``report_min_cycles`` is 1): a candidate whose cluster has not grown since its first
+cycle needs this many cycles instead. Why: a real object stays in view, so each new frame adds cells
+to its cluster; a person walking into the edge of the view is one glimpse whose cells the map keeps
+unchanged (nothing sees them again) until a later ray carves them free. Growth is a strict increase
+of the summed cell volume over the previous cycle (pruning merges leaves, it keeps the volume).
 """
 
 import itertools
@@ -22,6 +28,7 @@ class Confirmer:
         self._tracker = Tracker(config)
         self._ids = itertools.count(1)
         self._confirmed = set()
+        self._grown = set()  # candidates whose cluster grew in some cycle after their first
 
     def seed(self, detection, stamp_s):
         """A track restored from the journal counts as confirmed (a restart must not clear it)."""
@@ -38,8 +45,12 @@ class Confirmer:
             matches[i] = tid
             new_tracks.append(Track(tid, detections[i], stamp_s, stamp_s))
         old = {i: tid for i, tid in matches.items() if tid in self._tracker.tracks}
+        for i, tid in old.items():
+            if detections[i].volume_m3 > self._tracker.tracks[tid].detection.volume_m3:
+                self._grown.add(tid)
         self._tracker.commit(stamp_s, detections, old, new_tracks, ending)
         self._confirmed.difference_update(ending)
+        self._grown.difference_update(ending)
         passed = []
         for i, det in enumerate(detections):
             tid = matches[i]
@@ -50,7 +61,11 @@ class Confirmer:
         return passed
 
     def _ready(self, track):
+        min_cycles = self.config.report_min_cycles
+        # report_min_cycles 1 is "report at once" (a finished map gives one cycle): nothing grows.
+        if min_cycles > 1 and track.track_id not in self._grown:
+            min_cycles = max(min_cycles, self.config.report_ungrown_min_cycles)
         return (
-            track.cycles_seen >= self.config.report_min_cycles
+            track.cycles_seen >= min_cycles
             and track.last_seen - track.first_seen >= self.config.report_min_age_s
         )
