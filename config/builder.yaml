@@ -25,6 +25,10 @@ searchable_space:
 
 # --- integration ---------------------------------------------------------------------------------
 num_threads: 2                # ray-casting threads, 1..16
+# ray_cast: the same tree as liboctomap's insertPointCloud(discretize = true). projective: organised
+# clouds (depth_image_proc) are integrated as depth images, one projection per voxel of the view
+# (not bit-identical; IoU and ms per frame in bench/results/builder.md); unorganised clouds are ray cast.
+integration_scheme: ray_cast
 tf_queue_size: 5              # clouds waiting for their transform; older ones are dropped (and counted)
 max_pose_jump_m: 0.5          # [m] a cloud whose sensor moved more than this since the previous cloud is
                               #     refused and counted (a tf glitch), not integrated; 0 = no check

@@ -63,6 +63,7 @@ add_library(scd_builder
   src/builder/fast_integrator_depth.cpp
   src/builder/integrator_config.cpp
   src/builder/morton_update.cpp
+  src/builder/organised_cloud.cpp
   src/builder/packed_cloud.cpp
   src/builder/projective_pass.cpp
   src/builder/searchable_space.cpp
@@ -147,6 +148,7 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_fast_integrator.cpp
     test/builder/test_integrator_changes.cpp
     test/builder/test_morton_update.cpp
+    test/builder/test_organised_cloud.cpp
     test/builder/test_packed_cloud.cpp
     test/builder/test_pose_jump_gate.cpp
     test/builder/test_projective_integration.cpp

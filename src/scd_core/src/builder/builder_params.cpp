@@ -34,6 +34,16 @@ void readSensorModel(ParamSource& src, SensorModelConfig* s)
   s->clamp_max = src.getDouble("sensor_model/max", s->clamp_max);
   s->max_range_m = src.getDouble("sensor_model/max_range", s->max_range_m);
 }
+
+IntegrationScheme readScheme(ParamSource& src)
+{
+  const std::string name = src.getString("integration_scheme", "ray_cast");
+  if (name == "ray_cast")
+    return IntegrationScheme::kRayCast;
+  if (name == "projective")
+    return IntegrationScheme::kProjective;
+  throw std::invalid_argument("integration_scheme must be ray_cast or projective, not '" + name + "'");
+}
 }  // namespace
 
 void BuilderNodeConfig::validate() const
@@ -69,6 +79,7 @@ BuilderNodeConfig readBuilderNodeConfig(ParamSource& src)
   c.integrator.resolution_m = src.getDouble("resolution", c.integrator.resolution_m);
   readSensorModel(src, &c.integrator.sensor_model);
   c.integrator.num_threads = src.getInt("num_threads", c.integrator.num_threads);
+  c.integrator.scheme = readScheme(src);
   c.integrator.carve_stop_before_endpoint_m =
       src.getDouble("carve_stop_before_endpoint_m", c.integrator.carve_stop_before_endpoint_m);
   c.searchable_space_file = src.getString("searchable_space_file", c.searchable_space_file);

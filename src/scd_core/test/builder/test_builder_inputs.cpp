@@ -158,3 +158,13 @@ TEST(OctreeFile, SavesByExtensionAndRejectsOthers)
   EXPECT_NE(error.find(".bt"), std::string::npos);
   EXPECT_FALSE(spatial_change_detection::writeOcTreeFile(tree, "/nonexistent/dir/t.bt", &error));
 }
+
+TEST(BuilderParams, IntegrationSchemeIsRayCastUnlessProjectiveIsAsked)
+{
+  sb::YamlParamSource none(writeTemp("scheme_none.yaml", "frame_id: map\n"));
+  EXPECT_EQ(sb::readBuilderNodeConfig(none).integrator.scheme, sb::IntegrationScheme::kRayCast);
+  sb::YamlParamSource projective(writeTemp("scheme_projective.yaml", "integration_scheme: projective\n"));
+  EXPECT_EQ(sb::readBuilderNodeConfig(projective).integrator.scheme, sb::IntegrationScheme::kProjective);
+  sb::YamlParamSource bad(writeTemp("scheme_bad.yaml", "integration_scheme: voxblox\n"));
+  EXPECT_THROW(sb::readBuilderNodeConfig(bad), std::invalid_argument);
+}

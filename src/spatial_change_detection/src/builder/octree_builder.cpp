@@ -5,6 +5,8 @@
 #include <octomap_compat_msgs/Octomap.h>
 
 #include "scd_core/builder/box_clear.h"
+#include "scd_core/builder/organised_cloud.h"
+#include "scd_core/builder/packed_cloud.h"
 #include "scd_core/confined_path.h"
 #include "spatial_change_detection/builder/changed_cells_cloud.h"
 #include "spatial_change_detection/builder/cloud_conversion.h"
@@ -117,8 +119,19 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
   }
   try
   {
-    cloudToPoints(*cloud, toPose(t.transform), &points_);
-    const IntegrationStats s = integrateTracked(octomap::point3d(o.x, o.y, o.z));
+    const octomath::Pose6D pose = toPose(t.transform);
+    cloudToPoints(*cloud, pose, &points_);
+    DepthFrame frame;
+    bool as_image = false;
+    if (config_.integrator.scheme == IntegrationScheme::kProjective)
+    {
+      std::string why;
+      as_image = organisedDepthFrame(packedCloudOf(*cloud), pose, &depth_, &frame, &why);
+      if (!as_image)
+        ROS_WARN_THROTTLE(10.0, "octree_builder: integration_scheme projective, but a cloud from '%s' is ray cast: %s",
+                          cloud->header.frame_id.c_str(), why.c_str());
+    }
+    const IntegrationStats s = integrateTracked(octomap::point3d(o.x, o.y, o.z), as_image ? &frame : nullptr);
     if (changes_pub_.getNumSubscribers() > 0)
       changes_pub_.publish(changedCellsCloud(changes_, *tree_, config_.frame_id, cloud->header.stamp));
     ++integrated_;
@@ -136,7 +149,7 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
     publishMaps();
 }
 
-IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin)
+IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin, const DepthFrame* frame)
 {
   // Tracking costs a little per updated voxel: only while someone listens.
   const bool track = changes_pub_.getNumSubscribers() > 0;
@@ -149,7 +162,10 @@ IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin)
   IntegrationStats s;
   try
   {
-    s = integrator_.integrate(points_, origin, *tree_, track ? &changes_ : nullptr);
+    // The changed bounds above hold for both: projective frees voxels between the sensor and the
+    // points too (up to a voxel's footprint beside them, inside the bounds' 8-voxel widening).
+    s = frame ? integrator_.integrate(*frame, *tree_, track ? &changes_ : nullptr)
+              : integrator_.integrate(points_, origin, *tree_, track ? &changes_ : nullptr);
   }
   catch (const std::invalid_argument&)
   {

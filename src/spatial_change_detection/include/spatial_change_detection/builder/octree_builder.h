@@ -74,7 +74,8 @@ private:
   /** What changed since the last publication, stamped as the map it goes with. */
   void publishChanges(const ros::Time& stamp);
   /** integrate() with the changed region tracked while a detector listens. */
-  IntegrationStats integrateTracked(const octomap::point3d& origin);
+  /** points_ (and, if not null, the same cloud as a depth frame for integration_scheme projective). */
+  IntegrationStats integrateTracked(const octomap::point3d& origin, const DepthFrame* frame = nullptr);
   /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
   bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
   bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
@@ -94,6 +95,7 @@ private:
   FastIntegrator integrator_;
   std::unique_ptr<octomap::OcTree> tree_;
   octomap::Pointcloud points_;      // reused between clouds
+  std::vector<float> depth_;        // likewise: an organised cloud's depth image (projective scheme)
   std::vector<CellChange> changes_;  // likewise
   ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_, octomap_changes_pub_;
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
