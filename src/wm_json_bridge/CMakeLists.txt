@@ -24,4 +24,5 @@ if(CATKIN_ENABLE_TESTING)
   # The pytest unit tests (test/test_*.py) run from the workspace test runner without a master.
   add_rostest(test/bridge_crash_restart.test)
   add_rostest(test/fleet.test)
+  add_rostest(test/transient.test)
 endif()
