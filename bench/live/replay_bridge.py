@@ -22,10 +22,11 @@ from wm_json_bridge.ros_node import cycle_from_msg
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--bag", required=True, help="rosbag of /detector/inconsistencies (bench/run_live.sh)")
+    p.add_argument("--bag", required=True, help="/detector/inconsistencies bag (run_live.sh)")
     p.add_argument("--model", required=True, help="World Model JSON")
-    p.add_argument("--config", default="", help="bridge YAML (default: the package's wm_bridge.yaml)")
-    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override one parameter")
+    p.add_argument("--config", default="", help="bridge YAML (default: BridgeConfig defaults)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override one parameter")
     p.add_argument("--out", required=True)
     a = p.parse_args()
     params = {}

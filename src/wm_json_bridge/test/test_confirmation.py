@@ -11,7 +11,7 @@ from test_bridge import GONE_B3, NEW_L0, cycle, events
 
 
 def make(tmp_path, example_path, **kw):
-    # The older tests repeat one unchanging detection; the growth rule has its own tests below.
+    # The older tests repeat one unchanging detection; the growth rule is tested below.
     kw.setdefault("report_ungrown_min_cycles", 0)
     return Bridge(BridgeConfig(model_path=example_path, journal_path=str(tmp_path / "j.jsonl"), **kw))
 
@@ -92,7 +92,7 @@ def test_a_growing_cluster_is_reported_at_report_min_cycles(tmp_path, example_pa
 
 def test_a_shrinking_cluster_does_not_count_as_grown(tmp_path, example_path):
     b = make(tmp_path, example_path, report_ungrown_min_cycles=5)
-    docs = run(b, [[NEW_L0], [grown(NEW_L0, 0.9)], [grown(NEW_L0, 0.8)], [grown(NEW_L0, 0.8)], [grown(NEW_L0, 0.8)]])
+    docs = run(b, [[NEW_L0]] + [[grown(NEW_L0, 0.9)]] + [[grown(NEW_L0, 0.8)]] * 3)
     assert [len(d) for d in docs] == [0, 0, 0, 0, 1]
 
 

@@ -61,16 +61,18 @@ class TransientTest(unittest.TestCase):
         self.tmp = tempfile.mkdtemp(prefix="wm_bridge_transient_")
         self.journal = os.path.join(self.tmp, "updates.jsonl")
         self.received = []
-        self.sub = rospy.Subscriber("/test/updates", String,
-                                    lambda m: self.received.append(json.loads(m.data)), queue_size=100)
+        self.sub = rospy.Subscriber(
+            "/test/updates", String, lambda m: self.received.append(json.loads(m.data)),
+            queue_size=100)
         self.pub = rospy.Publisher("/test/inconsistencies", InconsistencyArray, queue_size=10)
         exe = roslib.packages.find_node("wm_json_bridge", "wm_json_bridge_node")[0]
         # No confirmation parameter given: the node's defaults are under test.
-        self.proc = subprocess.Popen([exe, "__name:=bridge_under_test", "_journal_path:=" + self.journal,
-                                      "inconsistencies:=/test/inconsistencies",
-                                      "world_model_updates:=/test/updates"])
-        self.wait_for(lambda: self.pub.get_num_connections() > 0 and self.sub.get_num_connections() > 0,
-                      "the node connects")
+        self.proc = subprocess.Popen(
+            [exe, "__name:=bridge_under_test", "_journal_path:=" + self.journal,
+             "inconsistencies:=/test/inconsistencies", "world_model_updates:=/test/updates"])
+        self.wait_for(
+            lambda: self.pub.get_num_connections() > 0 and self.sub.get_num_connections() > 0,
+            "the node connects")
 
     def tearDown(self):
         if self.proc.poll() is None:

@@ -8,11 +8,12 @@ reach the bridge's tracker (and so the journal) only once it has been seen in
 After that every detection of it passes, so the tracker sees an unbroken track; when it goes away
 the candidate ends, and the tracker clears the track as before.
 
-``report_ungrown_min_cycles`` (0 = off; ignored when ``report_min_cycles`` is 1): a candidate whose cluster has not grown since its first
-cycle needs this many cycles instead. Why: a real object stays in view, so each new frame adds cells
-to its cluster; a person walking into the edge of the view is one glimpse whose cells the map keeps
-unchanged (nothing sees them again) until a later ray carves them free. Growth is a strict increase
-of the summed cell volume over the previous cycle (pruning merges leaves, it keeps the volume).
+``report_ungrown_min_cycles`` (0 = off; ignored when ``report_min_cycles`` is 1): a candidate
+whose cluster has not grown since its first cycle needs this many cycles instead. Why: a real
+object stays in view, so each new frame adds cells to its cluster; a person walking into the edge
+of the view is one glimpse whose cells the map keeps unchanged (nothing sees them again) until a
+later ray carves them free. Growth is a strict increase of the summed cell volume over the
+previous cycle (pruning merges leaves, it keeps the volume).
 """
 
 import itertools
