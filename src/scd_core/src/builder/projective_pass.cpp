@@ -14,7 +14,8 @@ namespace builder
 {
 namespace
 {
-constexpr unsigned kKeyBits = 16, kBrickBits = 3, kBrickVoxels = 512;
+// Bricks of 2^kBrickBits voxels per edge are the finest nodes (4^3 bricks took as long on the rack frames).
+constexpr unsigned kKeyBits = 16, kBrickBits = 3, kBrickEdge = 1u << kBrickBits, kBrickVoxels = 1u << (3 * kBrickBits);
 constexpr int kTileBits = 3;            // the depth pyramid's finest tiles: 8 x 8 px
 constexpr int kMaxWindowTiles = 4;      // a window is read at the level where it spans <= 4 x 4 tiles
 constexpr std::size_t kBricksPerChunk = 128;  // bricks a thread takes at a time
@@ -22,11 +23,11 @@ constexpr std::size_t kBricksPerChunk = 128;  // bricks a thread takes at a time
 constexpr double kNearPlaneM = 1e-3;
 // Half-widths [px] of the max-dilated depth images: a voxel is tested against the max depth of
 // the largest window that fits its footprint, as a ray through any pixel of the footprint crosses it.
-// Wider footprints (voxels nearer than ~0.7 m at VGA and 2 cm) take the last: such bricks are mostly free whole.
-constexpr int kLevels = 7;
-constexpr int kHalfWidth[kLevels] = { 0, 1, 2, 3, 4, 6, 8 };
-constexpr int kPad = 8;  // the dilated images extend this far beyond the image, for voxels at its border
-constexpr int kQuarterPx = 4 * 8 + 1;  // footprint half-widths in quarter pixels, up to the last level
+// Wider footprints (voxels nearer than ~0.25 m at VGA and 2 cm) take the last.
+constexpr int kLevels = 11;
+constexpr int kHalfWidth[kLevels] = { 0, 1, 2, 3, 4, 6, 8, 12, 16, 24, 32 };
+constexpr int kPad = 32;  // the dilated images extend this far beyond the image, for voxels at its border
+constexpr int kQuarterPx = 4 * 32 + 1;  // footprint half-widths in quarter pixels, up to the last level
 
 /** The level whose half-width is nearest a footprint's, per quarter pixel. */
 constexpr std::array<std::uint8_t, kQuarterPx> makeLevelOf()
@@ -49,7 +50,7 @@ constexpr std::array<std::uint16_t, 8> makeSpread()
 {
   std::array<std::uint16_t, 8> t{};
   for (unsigned v = 0; v < 8; ++v)
-    for (unsigned b = 0; b < kBrickBits; ++b)
+    for (unsigned b = 0; b < 3; ++b)
       if (v & (1u << b))
         t[v] |= std::uint16_t(1u << (3 * b));
   return t;
@@ -117,9 +118,11 @@ struct ProjectivePass::Impl
     }
     buildPyramid();
     buildDilations();
-    // A cube's projection is wider than its face (up to sqrt(3) / 2 of the edge): 0.6 edges fit
-    // ray casting best on the test frames (0.5 and 0.8 both lost ~0.2 % of free IoU).
-    footprint_px = 0.6 * res * std::min(fx, fy);
+    // A cube's projection is wider than its face (up to sqrt(3) / 2 of the edge), and discretized
+    // rays go to endpoint voxel centres, up to half a voxel beside their pixel: 0.7 edges fit
+    // insertPointCloud(discretize = true) best (free IoU, rack frames: 0.5 0.956, 0.6 0.959,
+    // 0.7 0.964, 0.8 0.964 with twice the extra free voxels; 0.8 fails the gtest's frame).
+    footprint_px = 0.7 * res * std::min(fx, fy);
   }
 
   /** out = max of in shifted by -o, 0, +o along rows (dx = 1) or columns (dy = 1); zero beyond the edges. */
@@ -361,15 +364,15 @@ struct ProjectivePass::Impl
     const double max_r2 = ranged ? lim.max_range_m * lim.max_range_m : 0.;
     const float margin = float(lim.margin_m), level_scale = float(4. * footprint_px);
     const float max_u = float(pw), max_v = float(ph), max_q = float(kQuarterPx - 1);
-    std::uint64_t mask[kBrickVoxels / 64] = {};
-    for (unsigned z = 0; z < 8; ++z)
-      for (unsigned y = 0; y < 8; ++y)
+    std::uint64_t mask[(kBrickVoxels + 63) / 64] = {};
+    for (unsigned z = 0; z < kBrickEdge; ++z)
+      for (unsigned y = 0; y < kBrickEdge; ++y)
       {
         float hv[3];
         for (unsigned i = 0; i < 3; ++i)
           hv[i] = h0[i] + float(y) * step[1][i] + float(z) * step[2][i];
         const unsigned yz = (kSpread[y] << 1) | (kSpread[z] << 2);
-        for (unsigned x = 0; x < 8; ++x, hv[0] += step[0][0], hv[1] += step[0][1], hv[2] += step[0][2])
+        for (unsigned x = 0; x < kBrickEdge; ++x, hv[0] += step[0][0], hv[1] += step[0][1], hv[2] += step[0][2])
         {
           const float zc = hv[2];
           if (!(zc > 0.f))
@@ -403,7 +406,7 @@ struct ProjectivePass::Impl
           mask[m >> 6] |= std::uint64_t(1) << (m & 63u);
         }
       }
-    for (unsigned word = 0; word < kBrickVoxels / 64; ++word)
+    for (unsigned word = 0; word < (kBrickVoxels + 63) / 64; ++word)
       for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1)
         out->push_back(base | ((std::uint64_t(word) * 64 + unsigned(__builtin_ctzll(bits))) << 1));
   }

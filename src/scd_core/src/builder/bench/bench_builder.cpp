@@ -5,7 +5,7 @@
 // Usage: bench_builder [--frames N] [--plain-frames M] [--out FILE]
 //          [--real-pcd XYZ.pcd --real-name NAME | --real-absent WHY]
 //        bench_builder --profile WxH --resolution R [--scene rack|aisle|real] [--frames N] [--threads T]
-//          [--scheme raycast|projective]
+//          [--scheme raycast|projective] [--projective-iou 1]
 //          ours only on one case, with per-stage medians (for perf / callgrind runs)
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +31,8 @@ struct Options
   int profile_w = 0, profile_h = 0;  // > 0: profile mode
   double resolution = 0.02;
   int threads = 1;
-  bool projective = false;  // --scheme projective: the frames' images through integrate(DepthFrame)
+  bool projective = false;
+  bool iou_only = false;  // --projective-iou 1 (with --profile WxH): projective vs discretize on the scene's frames  // --scheme projective: the frames' images through integrate(DepthFrame)
 };
 
 Options parse(int argc, char** argv)
@@ -58,6 +59,8 @@ Options parse(int argc, char** argv)
       std::sscanf(v.c_str(), "%dx%d", &o.profile_w, &o.profile_h);
     else if (key == "--resolution")
       o.resolution = std::atof(v.c_str());
+    else if (key == "--projective-iou")
+      o.iou_only = v == "1";
     else if (key == "--scheme")
       o.projective = v == "projective";
     else if (key == "--threads")
@@ -116,6 +119,11 @@ int profile(const Options& o)
 int main(int argc, char** argv)
 {
   const Options o = parse(argc, argv);
+  if (o.profile_w > 0 && o.iou_only)
+  {
+    std::puts(projectiveIouLine(frames(o.scene, o.profile_w, o.profile_h, o.run.frames, ""), o.run.frames, o.threads).c_str());
+    return 0;
+  }
   if (o.profile_w > 0)
     return profile(o);
   std::vector<Row> rows;
@@ -142,8 +150,10 @@ int main(int argc, char** argv)
   }
   else
     real_note = "Real frame: not measured (" + (o.real_absent.empty() ? std::string("no --real-pcd") : o.real_absent) + ").";
-  const std::vector<ProjectiveCase> projective = { { "rack", &rack_vga, rack_lib.discrete.get(), std::nullopt },
-                                                   { "aisle 3-4 m", &aisle, aisle_lib.discrete.get(), std::nullopt } };
+  const std::vector<ProjectiveCase> projective = {
+    { "rack", &rack_vga, rack_lib.discrete.get(), rack_lib.plain.get(), std::nullopt },
+    { "aisle 3-4 m", &aisle, aisle_lib.discrete.get(), aisle_lib.plain.get(), std::nullopt }
+  };
   const std::string md = timingTable(rows, o.run, real_note) + "\n" + rayCapSection(aisle, aisle_lib, o.run) + "\n" +
                          projectiveSection(projective, o.run);
   std::cout << md;

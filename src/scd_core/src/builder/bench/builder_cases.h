@@ -55,11 +55,15 @@ struct ProjectiveCase
   std::string scene;
   const std::vector<Frame>* frames;
   const octomap::OcTree* discrete;
+  const octomap::OcTree* plain;  ///< liboctomap's plain insertPointCloud tree of the same frames
   std::optional<spatial_change_detection::builder::AxisBox> crop;  ///< both schemes' crop box
 };
 
 /** Ray cast vs projective on each case's depth frames: ms per frame, and the projective tree's IoU vs discretize. */
 std::string projectiveSection(const std::vector<ProjectiveCase>& cases, const CaseOptions& o);
+
+/** Projective on frames[0, count): ms per frame and IoU vs discretize (bench_builder --projective-iou). */
+std::string projectiveIouLine(const std::vector<Frame>& frames, int count, int threads);
 
 /** Ours only: total and per-stage medians over frames, and the last frame's work counts. */
 std::string profileLine(const std::vector<Frame>& frames, const spatial_change_detection::builder::IntegratorConfig& c);

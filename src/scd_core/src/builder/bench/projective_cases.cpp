@@ -58,9 +58,12 @@ std::string projectiveSection(const std::vector<ProjectiveCase>& cases, const Ca
        "into the image once; free if in front of its pixel's depth by more than half a voxel). Medians over "
     << o.frames << " frames. IoU of occupied / free max-depth voxels (whole trees) against liboctomap's "
        "`insertPointCloud(discretize = true)` tree of the first "
-    << o.plain_frames << " frames. The real frame has no image (its PCD is unorganised): not measured.\n\n"
+    << o.plain_frames << " frames; for scale, the free IoU of plain `insertPointCloud` (what octomap_server "
+       "builds) against the same discretized tree. The real frame has no image (its PCD is unorganised): not "
+       "measured.\n\n"
     << "| scene | crop | ray cast 2 thr [ms] | ray cast 1 thr [ms] | projective 2 thr [ms] | projective 1 thr [ms] "
-       "| IoU occupied | IoU free |\n|---|---|---|---|---|---|---|---|\n";
+       "| IoU occupied | IoU free | free in projective only | free in discretize only | IoU free plain vs discretize |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ProjectiveCase& pc : cases)
   {
     double ms[2][2];  // [scheme][threads - 1]
@@ -78,12 +81,30 @@ std::string projectiveSection(const std::vector<ProjectiveCase>& cases, const Ca
         if (scheme == 1 && threads == 1)
           runDepth(*pc.frames, o.plain_frames, c, &tree);
       }
-    const Agreement a = compareWhole(*tree, *pc.discrete);
+    const Agreement a = compareWhole(*tree, *pc.discrete), lib = compareWhole(*pc.plain, *pc.discrete);
     s << "| " << pc.scene << " | " << (pc.crop ? "searchable box + 0.15 m" : "none") << " | " << fmt(ms[0][1]) << " | "
       << fmt(ms[0][0]) << " | " << fmt(ms[1][1]) << " | " << fmt(ms[1][0]) << " | " << fmt(a.iou_occupied, 4) << " | "
-      << fmt(a.iou_free, 4) << " |\n";
+      << fmt(a.iou_free, 4) << " | " << a.free_only_a << " | " << a.free_only_b << " | "
+      << fmt(lib.iou_free, 4) << " |\n";
   }
   s << "\nTargets (issue 13): rack <= 15 ms (2 threads) / <= 20 ms (1 thread), aisle <= 33 ms; IoU >= 0.98 each.\n";
   return s.str();
+}
+std::string projectiveIouLine(const std::vector<Frame>& frames, int count, int threads)
+{
+  sb::IntegratorConfig c;
+  c.resolution_m = 0.02;
+  c.num_threads = threads;
+  c.scheme = sb::IntegrationScheme::kProjective;
+  std::unique_ptr<octomap::OcTree> tree;
+  const double ms = medianOf(runDepth(frames, count, c, &tree));
+  octomap::OcTree lib(0.02);
+  sb::FastIntegrator(c).applySensorModel(lib);
+  for (int i = 0; i < count && i < int(frames.size()); ++i)
+    lib.insertPointCloud(frames[i].points, frames[i].origin, -1., false, true);
+  const Agreement a = compareWhole(*tree, lib);
+  return "projective " + fmt(ms) + " ms/frame; vs discretize over " + std::to_string(count) + " frames: IoU occupied " +
+         fmt(a.iou_occupied, 4) + ", free " + fmt(a.iou_free, 4) + " (free in projective only " +
+         std::to_string(a.free_only_a) + ", in discretize only " + std::to_string(a.free_only_b) + ")";
 }
 }  // namespace bench

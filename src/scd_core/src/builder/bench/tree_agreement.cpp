@@ -97,7 +97,10 @@ Agreement compareWhole(const octomap::OcTree& a, const octomap::OcTree& b)
   Agreement r;
   r.voxels = occ_a.size() + fre_a.size();
   r.iou_occupied = iou(common(occ_a, occ_b), occ_a.size(), occ_b.size());
-  r.iou_free = iou(common(fre_a, fre_b), fre_a.size(), fre_b.size());
+  const std::size_t both_free = common(fre_a, fre_b);
+  r.iou_free = iou(both_free, fre_a.size(), fre_b.size());
+  r.free_only_a = fre_a.size() - both_free;
+  r.free_only_b = fre_b.size() - both_free;
   return r;
 }
 }  // namespace bench

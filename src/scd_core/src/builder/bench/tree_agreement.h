@@ -18,6 +18,7 @@ struct Agreement
   std::size_t differing = 0;  ///< known in one only, or log-odds not bit-equal
   double iou_occupied = 1.;   ///< |occ a & occ b| / |occ a | occ b| (1 if both empty)
   double iou_free = 1.;       ///< the same for free voxels
+  std::size_t free_only_a = 0, free_only_b = 0;  ///< compareWhole: free voxels in one tree only
 };
 
 /** Compares every max-depth voxel whose centre lies in [lo, hi] [m]. */
