@@ -31,8 +31,9 @@ struct ProjectiveLimits
  * Visits the frame's key box coarse to fine (octree nodes down to 8^3 bricks, in Morton order),
  * drops nodes outside the view, behind every depth in their image window, out of range or outside
  * the crop box, takes whole bricks as free when they lie in front of every depth in their window,
- * and tests the voxels of the rest one by one: a voxel is free if its centre projects into a pixel
- * with a return and lies in front of it by more than margin_m. Buffers are kept between frames.
+ * and tests the voxels of the rest one by one: a voxel is free if its centre lies in front of the
+ * largest depth within its footprint around its centre's pixel (max-dilated depth images) by more
+ * than margin_m, as some ray through that footprint then crosses it. Buffers are kept between frames.
  */
 class ProjectivePass
 {

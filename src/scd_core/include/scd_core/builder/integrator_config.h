@@ -64,9 +64,10 @@ struct IntegratorConfig
   double carve_stop_before_endpoint_m = 0.;
   /**
    * Used by integrate(DepthFrame) only; point clouds without their image are always ray cast.
-   * kProjective marks a voxel free if its centre lies in front of its pixel's depth by more than
-   * half a voxel (plus carve_stop_before_endpoint_m), which costs one projection per voxel of the
-   * view instead of ~15 ray crossings; IoU against the ray-cast tree in bench/results/builder.md.
+   * kProjective marks a voxel free if its centre lies in front of the depths around its pixel
+   * (its footprint) by more than half a voxel (plus carve_stop_before_endpoint_m), which costs one
+   * projection per voxel of the view instead of ~15 ray crossings; IoU against the ray-cast tree
+   * in bench/results/builder.md.
    */
   IntegrationScheme scheme = IntegrationScheme::kRayCast;
 
