@@ -6,7 +6,9 @@ robot_1 drives x -1.0..0.8 (sees box_b3 only), robot_2 1.5..3.0 (box_new only), 
 -0.5..2.7 (both); a ray cast (bench/live/first_view.py) checks that premise. robot_2's nodes are
 killed once its box_new update is in the journal, mid-pass. The journal must hold each real change
 exactly once, naming every robot that saw it, and neither ends (the killed robot's change is not
-lost; robot_3 joins it). QVGA, 10 Hz frames, bags at half rate, 2 cm: about a minute.
+lost; robot_3 joins it). A person walks through the aisle in robot_3's pass (bench/live/
+add_walker.py, 1.2 m/s against the robot, in its view for about 10 frames): nothing in the journal
+may come from the space it swept. QVGA, 10 Hz frames, bags at half rate, 2 cm: about a minute.
 """
 
 import os
@@ -29,6 +31,9 @@ PASSES = {"robot_1": "-1.0,0.8", "robot_2": "1.5,3.0", "robot_3": "-0.5,2.7"}
 SEEN_BY = {"box_b3": {"robot_1", "robot_3"}, "box_new": {"robot_2", "robot_3"}}
 BOX_NEW_CENTER = (2.2, -0.32, 0.45)
 KILLED = "robot_2"
+WALKER_ROBOT = "robot_3"
+WALKER_START_S = 2.75  # it crosses robot_3's view mid-pass
+WALKER_MARGIN_M = 0.1  # as bench/live/report.py
 
 
 def sim_args(scene, robot):
@@ -68,8 +73,14 @@ class FleetTest(unittest.TestCase):
             "--frames", "40", "--seed", "1", "--quiet", "--out", self.path("before.bag"))
         run("rosrun", "scd_core", "build_octree", "--bag", self.path("before.bag"),
             "--out", self.path("before.ot"), "--resolution", "0.02")
+        walker = self.path("walker.yaml")
+        r = subprocess.run([os.path.join(ROOT, "bench", "live", "add_walker.py"), after, walker,
+                            "--start-s", str(WALKER_START_S)],
+                           capture_output=True, text=True, timeout=60, check=True)
+        self.walker_bounds = [float(v) for v in r.stdout.split(",")]
+        self.scenes = {robot: walker if robot == WALKER_ROBOT else after for robot in PASSES}
         for robot in PASSES:
-            run("rosrun", "scenario_sim", "make_scenario", *sim_args(after, robot),
+            run("rosrun", "scenario_sim", "make_scenario", *sim_args(self.scenes[robot], robot),
                 "--robot", robot, "--quiet", "--out", self.path(robot + ".bag"))
         for name, conf in (("builder", "publish_rate_hz: 2.0"), ("detector", "max_rate_hz: 2.0")):
             with open(os.path.join(ROOT, "config", name + ".yaml")) as f:
@@ -95,6 +106,29 @@ class FleetTest(unittest.TestCase):
                     self.assertGreaterEqual(sum(p >= 50 for p in px), 20, (obj, robot))
                 else:
                     self.assertEqual(max(px), 0, (obj, robot))
+        self.assertGreaterEqual(self.walker_frames(), 5)
+
+    def walker_frames(self):
+        """Frames of WALKER_ROBOT's pass with >= 50 pixels on the person, where it is then."""
+        from first_view import cast_rays
+        from scenario_sim.cli import build_parser, config_from_args
+        from scenario_sim.scenario import Scenario
+        from scenario_sim.scene import load_scene
+
+        scene = self.scenes[WALKER_ROBOT]
+        args = build_parser().parse_args(sim_args(scene, WALKER_ROBOT) + ["--out", "x"])
+        sc = Scenario(load_scene(args.scene), config_from_args(args))
+        cam, seen = sc.camera, 0
+        for k in sc.frame_indices:
+            sample = sc.samples[k]
+            prims = sc.scene.primitives_at(sample.t_s)
+            pose = sc.nominal_world_from_optical(sample) @ sc.calibration_offset
+            hits = cast_rays(prims, pose, sc._rays, cam)
+            valid = ((hits.index >= 0) & (hits.depth_m >= cam.min_range_m)
+                     & (hits.depth_m <= cam.max_range_m))
+            person = [i for i, p in enumerate(prims) if p.object_id == "person_walker"]
+            seen += sum(int(((hits.index == i) & valid).sum()) for i in person) >= 50
+        return seen
 
     def journal(self):
         return read_journal(self.path("journal.jsonl")).records
@@ -156,6 +190,10 @@ class FleetTest(unittest.TestCase):
             self.assertEqual([r["event"] for r in track if r["event"] not in ("detected", "seen")],
                              [], obj)
         self.assertFalse([r for r in recs[killed_at:] if r["source"]["robot"] == KILLED])
+        b, m = self.walker_bounds, WALKER_MARGIN_M
+        walker_docs = [r["text"] for r in recs if r["event"] == "detected" and all(
+            b[i] - m <= r["center"][i] <= b[3 + i] + m for i in range(3))]
+        self.assertEqual(walker_docs, [], "updates from the walking person")
         print("fleet journal: %d documents, %d detected (2 real changes)" % (
             len(recs), sum(r["event"] == "detected" for r in recs)))
         for r in recs:
