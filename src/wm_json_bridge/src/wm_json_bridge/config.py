@@ -54,7 +54,8 @@ class BridgeConfig:
     report_min_age_s: float = 0.0
     #: ... and in at least this many when its cluster never grew after its first cycle (a glimpse
     #: the map keeps unchanged, like a person walking into the view; confirmation.py); 0 = off,
-    #: and off when report_min_cycles is 1. 10: the live bench's walking person needed 6 and 7 (2 runs).
+    #: and off when report_min_cycles is 1. 10: the live bench's walking person needed 6 and 7
+    #: (2 runs).
     report_ungrown_min_cycles: int = 10
     #: Apply confirmed updates to the World Model and write each new version to a file.
     apply_updates: bool = False
