@@ -72,7 +72,8 @@ std::string IntegratorConfig::toString() const
       << ", clamp [" << sensor_model.clamp_min << ", " << sensor_model.clamp_max << "], max_range "
       << (sensor_model.max_range_m < 0 ? std::string("unlimited") : std::to_string(sensor_model.max_range_m) + " m")
       << ", threads " << num_threads << ", "
-      << (scheme == IntegrationScheme::kProjective ? "projective" : "ray cast") << ", carve stop " << carve_stop_before_endpoint_m << " m, crop ";
+      << (scheme == IntegrationScheme::kProjective ? "projective" : "ray cast") << ", carve stop "
+      << carve_stop_before_endpoint_m << " m, crop ";
   if (crop)
     out << "[" << crop->min.x() << ", " << crop->min.y() << ", " << crop->min.z() << "] .. [" << crop->max.x() << ", "
         << crop->max.y() << ", " << crop->max.z() << "] m";

@@ -110,7 +110,8 @@ bool organisedDepthFrame(const PackedCloud& cloud, const octomath::Pose6D& senso
       const std::size_t i = std::size_t(v) * w + u;
       if (std::isnan(slope_u[i]))
         continue;
-      worst = std::max(worst, std::max(std::fabs(k.fx * slope_u[i] + k.cx - u), std::fabs(k.fy * slope_v[i] + k.cy - v)));
+      const double du = std::fabs(k.fx * slope_u[i] + k.cx - u), dv = std::fabs(k.fy * slope_v[i] + k.cy - v);
+      worst = std::max(worst, std::max(du, dv));
     }
   if (!(worst <= kMaxResidualPx))
     return fail(why, "the points are no pinhole image in their frame (residual " + std::to_string(worst) +

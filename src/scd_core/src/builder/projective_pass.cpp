@@ -325,16 +325,17 @@ struct ProjectivePass::Impl
     const unsigned half = edge >> 1;
     for (unsigned c = 0; c < 8; ++c)
     {
-      const unsigned child[3] = { k[0] + (c & 1u) * half, k[1] + ((c >> 1) & 1u) * half, k[2] + ((c >> 2) & 1u) * half };
+      const unsigned child[3] = { k[0] + (c & 1u) * half, k[1] + ((c >> 1) & 1u) * half,
+                                  k[2] + ((c >> 2) & 1u) * half };
       collect(child, level - 1, all_free);
     }
   }
 
   void brick(const Brick& b, std::vector<std::uint64_t>* out) const
   {
-    const std::uint64_t base = updateCode(octomap::OcTreeKey(octomap::key_type(b.corner[0]), octomap::key_type(b.corner[1]),
-                                                             octomap::key_type(b.corner[2])),
-                                          false);
+    const octomap::OcTreeKey corner(octomap::key_type(b.corner[0]), octomap::key_type(b.corner[1]),
+                                    octomap::key_type(b.corner[2]));
+    const std::uint64_t base = updateCode(corner, false);
     if (b.all_free)
     {
       for (std::uint64_t m = 0; m < kBrickVoxels; ++m)

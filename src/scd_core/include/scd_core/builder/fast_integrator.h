@@ -107,7 +107,8 @@ public:
    * sort = merging, update = the tree.
    * @throws std::invalid_argument as integrate(), or if frame.validate() does.
    */
-  IntegrationStats integrate(const DepthFrame& frame, octomap::OcTree& tree, std::vector<CellChange>* changes = nullptr);
+  IntegrationStats integrate(const DepthFrame& frame, octomap::OcTree& tree,
+                             std::vector<CellChange>* changes = nullptr);
 
   const IntegratorConfig& config() const { return config_; }
 

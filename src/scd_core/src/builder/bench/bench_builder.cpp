@@ -31,8 +31,8 @@ struct Options
   int profile_w = 0, profile_h = 0;  // > 0: profile mode
   double resolution = 0.02;
   int threads = 1;
-  bool projective = false;
-  bool iou_only = false;  // --projective-iou 1 (with --profile WxH): projective vs discretize on the scene's frames  // --scheme projective: the frames' images through integrate(DepthFrame)
+  bool projective = false;  // --scheme projective: the frames' images through integrate(DepthFrame)
+  bool iou_only = false;    // --projective-iou 1 (with --profile WxH): projective vs discretize
 };
 
 Options parse(int argc, char** argv)
@@ -121,7 +121,8 @@ int main(int argc, char** argv)
   const Options o = parse(argc, argv);
   if (o.profile_w > 0 && o.iou_only)
   {
-    std::puts(projectiveIouLine(frames(o.scene, o.profile_w, o.profile_h, o.run.frames, ""), o.run.frames, o.threads).c_str());
+    const std::vector<Frame> fs = frames(o.scene, o.profile_w, o.profile_h, o.run.frames, "");
+    std::puts(projectiveIouLine(fs, o.run.frames, o.threads).c_str());
     return 0;
   }
   if (o.profile_w > 0)

@@ -55,14 +55,16 @@ std::string projectiveSection(const std::vector<ProjectiveCase>& cases, const Ca
   s << "## Projective integration (`integration_scheme: projective`), 640x480 @ 2 cm\n\n"
     << "The same depth frames through `FastIntegrator::integrate(DepthFrame)`: ray cast (the default, the tree of "
        "`discretize = true`; the image turned into points first) and projective (each voxel of the view projected "
-       "into the image once; free if in front of its pixel's depth by more than half a voxel). Medians over "
+       "into the image once; free if in front of the largest depth within its footprint, 0.7 voxel edges "
+       "around its pixel, by more than half a voxel). Medians over "
     << o.frames << " frames. IoU of occupied / free max-depth voxels (whole trees) against liboctomap's "
        "`insertPointCloud(discretize = true)` tree of the first "
     << o.plain_frames << " frames; for scale, the free IoU of plain `insertPointCloud` (what octomap_server "
        "builds) against the same discretized tree. The real frame has no image (its PCD is unorganised): not "
        "measured.\n\n"
     << "| scene | crop | ray cast 2 thr [ms] | ray cast 1 thr [ms] | projective 2 thr [ms] | projective 1 thr [ms] "
-       "| IoU occupied | IoU free | free in projective only | free in discretize only | IoU free plain vs discretize |\n"
+       "| IoU occupied | IoU free | free in projective only | free in discretize only "
+       "| IoU free plain vs discretize |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ProjectiveCase& pc : cases)
   {

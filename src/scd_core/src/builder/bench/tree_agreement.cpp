@@ -67,7 +67,8 @@ void leafKeys(const octomap::OcTree& t, std::vector<std::uint64_t>* occ, std::ve
     for (unsigned z = 0; z < edge; ++z)
       for (unsigned y = 0; y < edge; ++y)
         for (unsigned x = 0; x < edge; ++x)
-          out->push_back(std::uint64_t(lo[0] + x) | (std::uint64_t(lo[1] + y) << 16) | (std::uint64_t(lo[2] + z) << 32));
+          out->push_back(std::uint64_t(lo[0] + x) | (std::uint64_t(lo[1] + y) << 16) |
+                         (std::uint64_t(lo[2] + z) << 32));
   }
   std::sort(occ->begin(), occ->end());
   std::sort(fre->begin(), fre->end());
