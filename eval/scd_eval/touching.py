@@ -4,6 +4,7 @@ form one connected change and so one cluster, whose centre lies in one box)."""
 import itertools
 
 import numpy as np
+from scipy.cluster.hierarchy import DisjointSet
 
 _NEIGHBOURS = [d for d in itertools.product((-1, 0, 1), repeat=3) if d != (0, 0, 0)]
 
@@ -16,19 +17,12 @@ def connected_groups(pointsets, voxel_m):
         pts = pts[np.all(np.isfinite(pts), axis=1)]
         for key in set(map(tuple, np.floor(pts / voxel_m).astype(np.int64))):
             owners.setdefault(key, set()).add(i)
-    parent = list(range(len(pointsets)))
-
-    def root(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
+    groups = DisjointSet(range(len(pointsets)))
     for key, objs in owners.items():
         linked = set(objs)
         for d in _NEIGHBOURS:
             linked |= owners.get((key[0] + d[0], key[1] + d[1], key[2] + d[2]), set())
         first, *rest = linked
         for o in rest:
-            parent[root(o)] = root(first)
-    return len({root(i) for i in range(len(pointsets))})
+            groups.merge(first, o)
+    return len(groups.subsets())

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "clusters.h"
+#include "detection_steps.h"
 #include "compact_compare.h"
 
 namespace spatial_change_detection
@@ -31,18 +32,6 @@ std::string checkResolutions(const Tree& model, const Tree& target)
   text << "resolution mismatch: model " << a << " m, target " << b
        << " m (both octrees must be built with the same resolution)";
   return text.str();
-}
-
-EvidenceRule evidenceRule(const DetectionConfig& config)
-{
-  return EvidenceRule::fromProbabilities(config.free_max_probability, config.occupied_min_probability);
-}
-
-/// tolerance_m in whole voxels, rounded up (a tolerance a hair above a voxel multiple from
-/// decimal rounding, e.g. 0.06 / 0.02, stays that multiple).
-int toleranceVoxels(double tolerance_m, double resolution)
-{
-  return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
 }
 
 // The tree-specific steps of compareTrees: DetectionAlgorithm's on liboctomap trees, the fast
@@ -254,21 +243,7 @@ DetectionResult compareTrees(const Tree& model, const Tree& target, const Detect
   result.timing.compare_s = secondsSince(start);
 
   const Clock::time_point cluster_start = Clock::now();
-  const double resolution = target.getResolution();
-  clusterAndFilter(*algorithm, Kind::Exceeding, exceeding, resolution, config, &result.clusters);
-  const std::size_t first_missing = result.clusters.size();
-  clusterAndFilter(*algorithm, Kind::Missing, missing, resolution, config, &result.clusters);
-  if (config.extent_center)
-  {
-    // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.
-    const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
-    for (std::size_t i = 0; i < result.clusters.size(); ++i)
-    {
-      const bool is_missing = i >= first_missing;
-      setExtentCenter(&result.clusters[i], resolution, is_missing ? &model : &compared,
-                      is_missing ? &compared : &model, steps);
-    }
-  }
+  clusterBothKinds(*algorithm, exceeding, missing, model, compared, config, &result.clusters);
   sortClusters(&result.clusters);
   result.timing.cluster_s = secondsSince(cluster_start);
   result.timing.total_s = secondsSince(start);

@@ -16,6 +16,7 @@
 #include "scd_core/visibility.h"
 
 #include "clusters.h"
+#include "detection_steps.h"
 #include "region_compare.h"
 
 namespace spatial_change_detection
@@ -27,17 +28,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-EvidenceRule evidenceRule(const DetectionConfig& config)
-{
-  return EvidenceRule::fromProbabilities(config.free_max_probability, config.occupied_min_probability);
-}
-
-/// As detection.cpp rounds it: a hair above a voxel multiple stays that multiple.
-int toleranceVoxels(double tolerance_m, double resolution)
-{
-  return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
 }
 
 std::vector<Cell> outsideTolerance(const DetectionAlgorithm& algorithm, std::vector<Cell> cells,
@@ -178,20 +168,7 @@ DetectionResult IncrementalDetector::finish(const octomap::OcTree& model, const 
     exceeding = visibleCells(std::move(exceeding), model, config.viewpoints_m, evidenceRule(config));
     missing = visibleCells(std::move(missing), target, config.viewpoints_m, evidenceRule(config));
   }
-  const double resolution = target.getResolution();
-  clusterAndFilter(*algorithm, Kind::Exceeding, exceeding, resolution, config, &result.clusters);
-  const std::size_t first_missing = result.clusters.size();
-  clusterAndFilter(*algorithm, Kind::Missing, missing, resolution, config, &result.clusters);
-  if (config.extent_center)
-  {
-    const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
-    for (std::size_t i = 0; i < result.clusters.size(); ++i)
-    {
-      const bool is_missing = i >= first_missing;
-      setExtentCenter(&result.clusters[i], resolution, is_missing ? &model : &target, is_missing ? &target : &model,
-                      steps);
-    }
-  }
+  clusterBothKinds(*algorithm, exceeding, missing, model, target, config, &result.clusters);
   sortClusters(&result.clusters);
   result.timing.compare_s = compare_s;
   result.timing.cluster_s = secondsSince(cluster_start);

@@ -4,48 +4,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "key_cube.h"
+
 namespace spatial_change_detection
 {
 namespace builder
 {
 namespace
 {
-constexpr unsigned kTreeDepth = 16;
-
 struct KeyRange
 {
   unsigned lo[3], hi[3];  // inclusive
-};
-
-/** Keys of the node's cube: first key per axis and edge length in keys. */
-struct Cube
-{
-  unsigned first[3];
-  unsigned size;
-
-  Cube child(unsigned i) const
-  {
-    const unsigned half = size / 2;
-    Cube c{ { first[0], first[1], first[2] }, half };
-    for (unsigned a = 0; a < 3; ++a)
-      if (i & (1u << a))  // octomap's child index: bit a = upper half of axis a
-        c.first[a] += half;
-    return c;
-  }
-  bool inside(const KeyRange& r) const
-  {
-    for (unsigned a = 0; a < 3; ++a)
-      if (first[a] < r.lo[a] || first[a] + size - 1 > r.hi[a])
-        return false;
-    return true;
-  }
-  bool overlaps(const KeyRange& r) const
-  {
-    for (unsigned a = 0; a < 3; ++a)
-      if (first[a] + size - 1 < r.lo[a] || first[a] > r.hi[a])
-        return false;
-    return true;
-  }
 };
 
 /** Max-depth voxels a subtree knows: a leaf at depth d stands for 8^(16 - d) of them. */
@@ -80,7 +49,7 @@ void collapse(octomap::OcTree& tree, octomap::OcTreeNode* node)
 }
 
 /** @return true if the caller must delete node (then a leaf): all of it lies in the box, or nothing of it is left. */
-bool clearRecurs(octomap::OcTree& tree, octomap::OcTreeNode* node, const Cube& cube, const KeyRange& box,
+bool clearRecurs(octomap::OcTree& tree, octomap::OcTreeNode* node, const KeyCube& cube, const KeyRange& box,
                  std::size_t* removed)
 {
   if (cube.inside(box))
@@ -95,7 +64,7 @@ bool clearRecurs(octomap::OcTree& tree, octomap::OcTreeNode* node, const Cube& c
     tree.expandNode(node);
   for (unsigned i = 0; i < 8; ++i)
   {
-    const Cube c = cube.child(i);
+    const KeyCube c = cube.child(i);
     if (tree.nodeChildExists(node, i) && c.overlaps(box) &&
         clearRecurs(tree, tree.getNodeChild(node, i), c, box, removed))
       tree.deleteNodeChild(node, i);
@@ -131,7 +100,7 @@ std::size_t clearBox(octomap::OcTree& tree, const octomap::point3d& min, const o
     return 0;
   const KeyRange box{ { lo[0], lo[1], lo[2] }, { hi[0], hi[1], hi[2] } };
   std::size_t removed = 0;
-  if (clearRecurs(tree, root, Cube{ { 0, 0, 0 }, 1u << kTreeDepth }, box, &removed))
+  if (clearRecurs(tree, root, KeyCube::root(), box, &removed))
     tree.clear();  // the root itself is not deletable through the public API
   return removed;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "key_cube.h"
+
 namespace spatial_change_detection
 {
 namespace builder
@@ -17,38 +19,7 @@ constexpr int kMarginVoxels = 2;
 // the walks stop above them (on a VGA frame's box at 2 cm: microseconds instead of ~0.3 ms).
 constexpr unsigned kAlignVoxels = 8;
 
-/** A node's cube in keys: first key per axis and edge length. */
-struct Cube
-{
-  unsigned first[3];
-  unsigned size;
-
-  Cube child(unsigned pos) const
-  {
-    const unsigned half = size / 2;
-    Cube c{ { first[0], first[1], first[2] }, half };
-    for (unsigned a = 0; a < 3; ++a)
-      if (pos & (1u << a))  // octomap's child index: bit a = upper half of axis a
-        c.first[a] += half;
-    return c;
-  }
-  bool inside(const KeyBounds& b) const
-  {
-    for (unsigned a = 0; a < 3; ++a)
-      if (first[a] < b.lo[a] || first[a] + size - 1 > b.hi[a])
-        return false;
-    return true;
-  }
-  bool overlaps(const KeyBounds& b) const
-  {
-    for (unsigned a = 0; a < 3; ++a)
-      if (first[a] + size - 1 < b.lo[a] || first[a] > b.hi[a])
-        return false;
-    return true;
-  }
-};
-
-void growOver(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const Cube& cube, const KeyBounds& box,
+void growOver(const octomap::OcTree& tree, const octomap::OcTreeNode* node, const KeyCube& cube, const KeyBounds& box,
               KeyBounds* out)
 {
   if (!cube.overlaps(box) || cube.inside(box))
@@ -112,7 +83,7 @@ KeyBounds growToLeaves(const octomap::OcTree& tree, const KeyBounds& box)
   }
   const KeyBounds aligned = out;
   if (tree.getRoot())
-    growOver(tree, tree.getRoot(), Cube{ { 0, 0, 0 }, 1u << 16 }, aligned, &out);
+    growOver(tree, tree.getRoot(), KeyCube::root(), aligned, &out);
   return out;
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+
+// Steps that the full comparison (detection.cpp) and the incremental one
+// (incremental_detection.cpp) take alike, so the two give the same clusters.
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "clusters.h"
+#include "scd_core/algorithm.h"
+#include "scd_core/detection_config.h"
+
+namespace spatial_change_detection
+{
+inline EvidenceRule evidenceRule(const DetectionConfig& config)
+{
+  return EvidenceRule::fromProbabilities(config.free_max_probability, config.occupied_min_probability);
+}
+
+/// tolerance_m in whole voxels, rounded up (a tolerance a hair above a voxel multiple from
+/// decimal rounding, e.g. 0.06 / 0.02, stays that multiple).
+inline int toleranceVoxels(double tolerance_m, double resolution)
+{
+  return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
+}
+
+/**
+ * Clusters the exceeding, then the missing cells (clusterAndFilter) and appends them to out; with
+ * extent_center, sets each new cluster's centre from the trees (an exceeding cluster stands in
+ * the target, a missing one in the model).
+ */
+template <class Tree>
+void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cell>& exceeding,
+                      const std::vector<Cell>& missing, const Tree& model, const Tree& target,
+                      const DetectionConfig& config, std::vector<Cluster>* out)
+{
+  const double resolution = target.getResolution();
+  const std::size_t first = out->size();
+  clusterAndFilter(algorithm, Kind::Exceeding, exceeding, resolution, config, out);
+  const std::size_t first_missing = out->size();
+  clusterAndFilter(algorithm, Kind::Missing, missing, resolution, config, out);
+  if (!config.extent_center)
+    return;
+  // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.
+  const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
+  for (std::size_t i = first; i < out->size(); ++i)
+  {
+    const bool is_missing = i >= first_missing;
+    setExtentCenter(&(*out)[i], resolution, is_missing ? &model : &target, is_missing ? &target : &model, steps);
+  }
+}
+
+}  // namespace spatial_change_detection
