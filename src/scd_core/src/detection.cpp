@@ -22,18 +22,6 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-template <class Tree>
-std::string checkResolutions(const Tree& model, const Tree& target)
-{
-  const double a = model.getResolution(), b = target.getResolution();
-  if (std::abs(a - b) <= 1e-9 * std::max(a, b))
-    return "";
-  std::ostringstream text;
-  text << "resolution mismatch: model " << a << " m, target " << b
-       << " m (both octrees must be built with the same resolution)";
-  return text.str();
-}
-
 // The tree-specific steps of compareTrees: DetectionAlgorithm's on liboctomap trees, the fast
 // walks on compact ones (detectOctreeChanges(CompactOcTree) accepts only `fast`).
 std::vector<bool> occupiedNearbyIn(const DetectionAlgorithm& algorithm, const std::vector<Cell>& cells,

@@ -3,8 +3,11 @@
 // Steps that the full comparison (detection.cpp) and the incremental one
 // (incremental_detection.cpp) take alike, so the two give the same clusters.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "clusters.h"
@@ -13,6 +16,19 @@
 
 namespace spatial_change_detection
 {
+/// "" if both trees have one resolution, else the error text.
+template <class Tree>
+std::string checkResolutions(const Tree& model, const Tree& target)
+{
+  const double a = model.getResolution(), b = target.getResolution();
+  if (std::abs(a - b) <= 1e-9 * std::max(a, b))
+    return "";
+  std::ostringstream text;
+  text << "resolution mismatch: model " << a << " m, target " << b
+       << " m (both octrees must be built with the same resolution)";
+  return text.str();
+}
+
 inline EvidenceRule evidenceRule(const DetectionConfig& config)
 {
   return EvidenceRule::fromProbabilities(config.free_max_probability, config.occupied_min_probability);

@@ -72,13 +72,7 @@ std::string checkInputs(const octomap::OcTree& model, const octomap::OcTree& tar
   const std::string error = config.validate();
   if (!error.empty())
     return error;
-  const double a = model.getResolution(), b = target.getResolution();
-  if (std::abs(a - b) <= 1e-9 * std::max(a, b))
-    return "";
-  std::ostringstream text;
-  text << "resolution mismatch: model " << a << " m, target " << b
-       << " m (both octrees must be built with the same resolution)";
-  return text.str();
+  return checkResolutions(model, target);
 }
 }  // namespace
 
