@@ -1,6 +1,7 @@
 #include "scd_core/builder/organised_cloud.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <stdexcept>

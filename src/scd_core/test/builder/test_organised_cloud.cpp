@@ -5,6 +5,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <string>
+#include <cstdint>
 
 #include "scd_core/builder/organised_cloud.h"
 

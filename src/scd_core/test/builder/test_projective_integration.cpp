@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <memory>
 
 #include "scd_core/builder/fast_integrator.h"
 

@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 #include "builder_cases.h"
 #include "scd_core/builder/fast_integrator.h"
