@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include <octomap/OcTree.h>
 
 #include "scd_core/bounding_box.h"
+#include "scd_core/cell.h"
 
 namespace scd_test
 {
@@ -36,6 +38,49 @@ inline std::unique_ptr<octomap::OcTree> freeSpace(double res, const Vec3& min, c
   auto tree = std::make_unique<octomap::OcTree>(res);
   fillBox(tree.get(), min, max, false);
   return tree;
+}
+
+/// `count` random blocks of 1..8 voxels in a cube of `voxels` edge from the origin, aligned to
+/// their size so that many prune into coarse leaves; each occupied with p_occupied, else free.
+inline void addRandomBlocks(std::mt19937* rng, octomap::OcTree* tree, int voxels, int count, double p_occupied)
+{
+  const double res = tree->getResolution();
+  std::uniform_int_distribution<int> size_exp(0, 3);
+  std::bernoulli_distribution occupied(p_occupied);
+  for (int i = 0; i < count; ++i)
+  {
+    const int size = 1 << size_exp(*rng);
+    std::uniform_int_distribution<int> cell(0, voxels / size - 1);
+    Vec3 min, max;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      min[axis] = cell(*rng) * size * res;
+      max[axis] = min[axis] + size * res;
+    }
+    fillBox(tree, min, max, occupied(*rng));
+  }
+}
+
+/// `count` single voxels with weak evidence (log-odds between the clamping bounds), as few sensor
+/// hits or misses leave them: what the probability margins act on.
+inline void addWeakVoxels(std::mt19937* rng, octomap::OcTree* tree, int voxels, int count)
+{
+  const double res = tree->getResolution();
+  const float values[] = { -1.2f, -0.6f, -0.3f, 0.2f, 0.5f, 1.0f };
+  std::uniform_int_distribution<int> cell(0, voxels - 1), value(0, 5);
+  for (int i = 0; i < count; ++i)
+    tree->setNodeValue((cell(*rng) + 0.5) * res, (cell(*rng) + 0.5) * res, (cell(*rng) + 0.5) * res,
+                       values[value(*rng)], true);
+}
+
+/// The finest cell of `tree`'s grid whose voxel holds the point, marked occupied.
+inline spatial_change_detection::Cell cellAt(const octomap::OcTree& tree, double x, double y, double z)
+{
+  const octomap::OcTreeKey k = tree.coordToKey(x, y, z);
+  spatial_change_detection::Cell c;
+  c.index = { { k[0], k[1], k[2] } };
+  c.occupied = true;
+  return c;
 }
 }  // namespace scd_test
 

@@ -24,39 +24,15 @@ namespace
 constexpr double kRes = 0.05;
 constexpr int kVoxels = 32;  // domain edge [voxels]
 
-/// Blocks of 1..8 voxels aligned to their size (so that many prune), free or occupied, and weak
-/// single voxels (log-odds between the clamping bounds, what the probability margins act on).
-void addRandomContent(std::mt19937* rng, octomap::OcTree* tree, int blocks, int weak)
-{
-  std::uniform_int_distribution<int> size_exp(0, 3);
-  std::bernoulli_distribution occupied(0.4);
-  for (int i = 0; i < blocks; ++i)
-  {
-    const int size = 1 << size_exp(*rng);
-    std::uniform_int_distribution<int> cell(0, kVoxels / size - 1);
-    scd::Vec3 min, max;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      min[axis] = cell(*rng) * size * kRes;
-      max[axis] = min[axis] + size * kRes;
-    }
-    scd_test::fillBox(tree, min, max, occupied(*rng));
-  }
-  const float values[] = { -1.2f, -0.6f, -0.3f, 0.2f, 0.5f, 1.0f };
-  std::uniform_int_distribution<int> voxel(0, kVoxels - 1), value(0, 5);
-  for (int i = 0; i < weak; ++i)
-    tree->setNodeValue((voxel(*rng) + 0.5) * kRes, (voxel(*rng) + 0.5) * kRes, (voxel(*rng) + 0.5) * kRes,
-                       values[value(*rng)], true);
-}
-
 /// A shared layout plus a variant's own changes, as a model and a target of one site.
 std::unique_ptr<octomap::OcTree> randomTree(unsigned seed, unsigned variant)
 {
   std::mt19937 base(seed);
   auto tree = std::make_unique<octomap::OcTree>(kRes);
-  addRandomContent(&base, tree.get(), 70, 0);
+  scd_test::addRandomBlocks(&base, tree.get(), kVoxels, 70, 0.4);
   std::mt19937 change(seed * 7919u + variant);
-  addRandomContent(&change, tree.get(), 15, seed % 2 ? 120 : 0);
+  scd_test::addRandomBlocks(&change, tree.get(), kVoxels, 15, 0.4);
+  scd_test::addWeakVoxels(&change, tree.get(), kVoxels, seed % 2 ? 120 : 0);
   scd_test::finish(tree.get());
   return tree;
 }

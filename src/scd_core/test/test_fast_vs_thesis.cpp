@@ -16,45 +16,15 @@ namespace
 constexpr double kRes = 0.1;
 constexpr int kVoxels = 24;  // domain edge [voxels]
 
-/// Random blocks of 1..8 voxels, aligned to their size so that many prune into coarse leaves.
-void addRandomBlocks(std::mt19937* rng, octomap::OcTree* tree, int count, double p_occupied)
-{
-  std::uniform_int_distribution<int> size_exp(0, 3);
-  std::bernoulli_distribution occupied(p_occupied);
-  for (int i = 0; i < count; ++i)
-  {
-    const int size = 1 << size_exp(*rng);
-    std::uniform_int_distribution<int> cell(0, kVoxels / size - 1);
-    scd::Vec3 min, max;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      min[axis] = cell(*rng) * size * kRes;
-      max[axis] = min[axis] + size * kRes;
-    }
-    scd_test::fillBox(tree, min, max, occupied(*rng));
-  }
-}
-
-/// Single voxels with weak evidence (log-odds between the clamping bounds), as few sensor hits
-/// or misses leave them: what the probability margins act on.
-void addWeakVoxels(std::mt19937* rng, octomap::OcTree* tree, int count)
-{
-  const float values[] = { -1.2f, -0.6f, -0.3f, 0.2f, 0.5f, 1.0f };
-  std::uniform_int_distribution<int> cell(0, kVoxels - 1), value(0, 5);
-  for (int i = 0; i < count; ++i)
-    tree->setNodeValue((cell(*rng) + 0.5) * kRes, (cell(*rng) + 0.5) * kRes, (cell(*rng) + 0.5) * kRes,
-                       values[value(*rng)], true);
-}
-
 std::unique_ptr<octomap::OcTree> randomTree(unsigned seed, unsigned variant, bool weak_voxels)
 {
   std::mt19937 base(seed);
   auto tree = std::make_unique<octomap::OcTree>(kRes);
-  addRandomBlocks(&base, tree.get(), 60, 0.2);  // shared layout, partly unknown
+  scd_test::addRandomBlocks(&base, tree.get(), kVoxels, 60, 0.2);  // shared layout, partly unknown
   std::mt19937 change(seed * 7919u + variant);
-  addRandomBlocks(&change, tree.get(), 15, 0.5);  // what differs between model and target
+  scd_test::addRandomBlocks(&change, tree.get(), kVoxels, 15, 0.5);  // what differs between model and target
   if (weak_voxels)
-    addWeakVoxels(&change, tree.get(), 150);
+    scd_test::addWeakVoxels(&change, tree.get(), kVoxels, 150);
   scd_test::finish(tree.get());
   return tree;
 }

@@ -31,15 +31,6 @@ std::unique_ptr<octomap::OcTree> emptyRoom()
   return tree;
 }
 
-scd::Cell cellAt(const octomap::OcTree& tree, double x, double y, double z)
-{
-  const octomap::OcTreeKey k = tree.coordToKey(x, y, z);
-  scd::Cell c;
-  c.index = { { k[0], k[1], k[2] } };
-  c.occupied = true;
-  return c;
-}
-
 /// A camera at `p` looking at `at` (optical axes from the look direction, world z up).
 scd::CameraView lookAt(const scd::Vec3& p, const scd::Vec3& at)
 {
@@ -66,7 +57,7 @@ scd::Cluster floorCluster(const octomap::OcTree& tree, double x0, double x1, dou
   c.kind = scd::Kind::Missing;
   for (double x = x0 + kRes / 2; x < x1; x += kRes)
     for (double y = y0 + kRes / 2; y < y1; y += kRes)
-      c.cells.push_back(cellAt(tree, x, y, kRes / 2));
+      c.cells.push_back(scd_test::cellAt(tree, x, y, kRes / 2));
   c.cell_count = c.cells.size();
   return c;
 }
@@ -76,7 +67,7 @@ TEST(Incidence, FloorNormalPointsUp)
 {
   const auto model = floorRoom();
   scd::Vec3 n{ { 0, 0, 0 } };
-  ASSERT_TRUE(scd::surfaceNormal(*model, cellAt(*model, 3.05, 3.05, 0.05), scd::EvidenceRule(), &n));
+  ASSERT_TRUE(scd::surfaceNormal(*model, scd_test::cellAt(*model, 3.05, 3.05, 0.05), scd::EvidenceRule(), &n));
   EXPECT_GT(n[2], 0.95);
 }
 
@@ -86,14 +77,14 @@ TEST(Incidence, CellWithoutFreeNeighboursHasNoNormal)
   scd_test::fillBox(model.get(), { 0, 0, 0 }, { 2, 2, 2 }, true);
   scd_test::finish(model.get());
   scd::Vec3 n{ { 0, 0, 0 } };
-  EXPECT_FALSE(scd::surfaceNormal(*model, cellAt(*model, 1.05, 1.05, 1.05), scd::EvidenceRule(), &n));
+  EXPECT_FALSE(scd::surfaceNormal(*model, scd_test::cellAt(*model, 1.05, 1.05, 1.05), scd::EvidenceRule(), &n));
 }
 
 TEST(Incidence, FloorSeenFromAboveIsHeadOnFromFarAwayOnlyGrazed)
 {
   const auto model = floorRoom();
   const auto target = emptyRoom();
-  const scd::Cell cell = cellAt(*model, 3.05, 3.05, 0.05);
+  const scd::Cell cell = scd_test::cellAt(*model, 3.05, 3.05, 0.05);
   const scd::HeadOnConfig config;
   // 1.5 m up, 1 m aside: 34 deg from the normal.
   EXPECT_TRUE(scd::seenHeadOn(cell, *model, *target, { lookAt({ 2.05, 3.05, 1.55 }, { 3.05, 3.05, 0.05 }) }, config,
@@ -107,7 +98,7 @@ TEST(Incidence, CellOutsideTheFrustumOrRangeIsNotSeen)
 {
   const auto model = floorRoom();
   const auto target = emptyRoom();
-  const scd::Cell cell = cellAt(*model, 3.05, 3.05, 0.05);
+  const scd::Cell cell = scd_test::cellAt(*model, 3.05, 3.05, 0.05);
   const scd::HeadOnConfig config;
   // Looking the other way, from where the cell would be head-on.
   EXPECT_FALSE(scd::seenHeadOn(cell, *model, *target, { lookAt({ 2.05, 3.05, 1.55 }, { 0.05, 3.05, 1.55 }) }, config,
@@ -124,7 +115,7 @@ TEST(Incidence, OccluderInTheTargetHidesTheCell)
   auto target = emptyRoom();
   scd_test::fillBox(target.get(), { 2.4, 2.5, 0.6 }, { 2.8, 3.6, 1.0 }, true);  // a slab on the line of sight
   scd_test::finish(target.get());
-  EXPECT_FALSE(scd::seenHeadOn(cellAt(*model, 3.05, 3.05, 0.05), *model, *target,
+  EXPECT_FALSE(scd::seenHeadOn(scd_test::cellAt(*model, 3.05, 3.05, 0.05), *model, *target,
                                { lookAt({ 2.05, 3.05, 1.55 }, { 3.05, 3.05, 0.05 }) }, scd::HeadOnConfig(),
                                scd::EvidenceRule()));
 }

@@ -27,16 +27,6 @@ std::size_t countOf(const scd::DetectionResult& r, scd::Kind kind)
   return n;
 }
 
-/// The finest cell of `tree`'s grid whose voxel holds the point.
-scd::Cell cellAt(const octomap::OcTree& tree, double x, double y, double z)
-{
-  const octomap::OcTreeKey k = tree.coordToKey(x, y, z);
-  scd::Cell c;
-  c.index = { { k[0], k[1], k[2] } };
-  c.occupied = true;
-  return c;
-}
-
 std::unique_ptr<octomap::OcTree> roomWithWall(double wall_x)
 {
   auto tree = scd_test::freeSpace(kRes, { 0, 0, 0 }, { 2, 2, 2 });
@@ -49,7 +39,7 @@ std::unique_ptr<octomap::OcTree> roomWithWall(double wall_x)
 TEST(Visibility, CellBehindAnOccupiedWallIsNotVisibleFromTheCamera)
 {
   const auto tree = roomWithWall(0.8);
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
   EXPECT_TRUE(kept.empty());
 }
 
@@ -57,7 +47,7 @@ TEST(Visibility, CellInOpenFreeSpaceIsVisible)
 {
   auto tree = scd_test::freeSpace(kRes, { 0, 0, 0 }, { 2, 2, 2 });
   scd_test::finish(tree.get());
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
   EXPECT_EQ(kept.size(), 1u);
 }
 
@@ -65,7 +55,7 @@ TEST(Visibility, BlockerNextToTheCellDoesNotHideIt)
 {
   // The wall is one voxel in front of the cell: a surface's own neighbour, not an occluder.
   const auto tree = roomWithWall(1.4);
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, scd::EvidenceRule());
   EXPECT_EQ(kept.size(), 1u);
 }
 
@@ -73,7 +63,7 @@ TEST(Visibility, OneClearViewpointIsEnough)
 {
   const auto tree = roomWithWall(0.8);
   const std::vector<scd::Vec3> two = { kCamera[0], { 1.55, 1.95, 1.05 } };  // the second looks down past the wall
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, two, scd::EvidenceRule());
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, two, scd::EvidenceRule());
   EXPECT_EQ(kept.size(), 1u);
 }
 
@@ -81,7 +71,7 @@ TEST(Visibility, ViewpointOutsideTheTreeRangeKeepsEveryCell)
 {
   const auto tree = roomWithWall(0.8);
   const std::vector<scd::Vec3> far_away = { { 1e7, 0, 0 } };
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, far_away, scd::EvidenceRule());
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, far_away, scd::EvidenceRule());
   EXPECT_EQ(kept.size(), 1u);
 }
 
@@ -93,7 +83,7 @@ TEST(Visibility, OccupiedLeafBelowTheEvidenceMarginDoesNotBlock)
       tree->setNodeValue(0.85, y, z, 0.2f, true);  // occupied, but P = 0.55 only
   scd_test::finish(tree.get());
   const auto rule = scd::EvidenceRule::fromProbabilities(0.45, 0.6);
-  const auto kept = scd::visibleCells({ cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, rule);
+  const auto kept = scd::visibleCells({ scd_test::cellAt(*tree, 1.55, 1.05, 1.05) }, *tree, kCamera, rule);
   EXPECT_EQ(kept.size(), 1u);
 }
 
