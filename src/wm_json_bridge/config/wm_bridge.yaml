@@ -16,6 +16,7 @@ min_overlap_fraction: 0.3         # share of a missing's bounds inside an object
 moved_max_distance_m: 1.0         # missing + exceeding farther apart than this are no "moved" pair [m]
 moved_volume_ratio_max: 3.0       # ... nor if their bounds' volumes differ by more than this factor
 merge_exceeding_gap_m: 0.05       # regions mode: exceedings this close are one object [m]; 0 = off
+merge_overlapping_exceeding: true # octree mode: exceedings whose bounds overlap are one object (pieces cut apart by a modelled post)
 
 # --- deduplication across detection cycles ------------------------------------------------------------
 dedup_distance_m: 0.15            # same inconsistency if centres within this [m] ...
@@ -26,6 +27,7 @@ dedup_max_missed_cycles: 0        # cycles it may be absent before a "cleared" d
 report_min_cycles: 3              # an inconsistency is reported once seen in this many consecutive cycles (1 = at once)
 report_min_age_s: 0.0             # ... spanning at least this long between its first and latest cycle [s]
 report_ungrown_min_cycles: 10     # ... this many if its cluster never grew after its first cycle (a glimpse, e.g. a person walking into the view); 0 = off; off when report_min_cycles is 1
+report_growing_min_cycles: 2      # ... only this many if its cluster grew at every cycle after its first (each view added evidence); 0 = off, else >= 2
 
 # --- applying confirmed updates to the World Model ------------------------------------------------------
 apply_updates: false              # write a new World Model version for confirmed updates

@@ -191,11 +191,30 @@ def test_regions_mode_merges_one_object_split_across_free_regions(tmp_path, exam
     assert merged["attribution"]["rack_id"] == "rack_r1"
 
 
-def test_octree_mode_does_not_merge(tmp_path, example_path):
+def test_octree_mode_does_not_merge_exceedings_apart(tmp_path, example_path):
     b = make(tmp_path, example_path)
     left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08))
     right = det(EXCEEDING, (0.79, -0.3, 0.45), (0.05, 0.1, 0.08))
     docs, _ = b.process(Cycle(1.0, "world", [left, right], mode="octree"))
+    assert len(docs) == 2
+
+
+def test_octree_mode_merges_overlapping_exceedings(tmp_path, example_path):
+    """A box behind a rack post: the piece right of the post lies inside the main piece's bounds."""
+    main = det(EXCEEDING, (0.7, -0.3, 0.45), (0.15, 0.1, 0.08))
+    piece = det(EXCEEDING, (0.82, -0.36, 0.45), (0.03, 0.04, 0.08))
+    docs, _ = make(tmp_path, example_path).process(Cycle(1.0, "world", [main, piece], mode="octree"))
+    assert len(docs) == 1
+    assert docs[0]["volume_m3"] == pytest.approx(main.volume_m3 + piece.volume_m3)
+    assert docs[0]["bounds"]["max"][0] == pytest.approx(0.85)
+    off = make(tmp_path / "off", example_path, merge_overlapping_exceeding=False)
+    assert len(off.process(Cycle(1.0, "world", [main, piece], mode="octree"))[0]) == 2
+
+
+def test_octree_mode_does_not_merge_bounds_that_only_touch(tmp_path, example_path):
+    left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08))
+    right = det(EXCEEDING, (0.75, -0.3, 0.45), (0.05, 0.1, 0.08))
+    docs, _ = make(tmp_path, example_path).process(Cycle(1.0, "world", [left, right], mode="octree"))
     assert len(docs) == 2
 
 

@@ -83,11 +83,36 @@ def test_a_cluster_that_never_grows_waits_for_the_ungrown_count(tmp_path, exampl
     assert [len(d) for d in run(b2, [[NEW_L0]] * 7)] == [0, 0, 0, 0, 0, 1, 0]
 
 
-def test_a_growing_cluster_is_reported_at_report_min_cycles(tmp_path, example_path):
+def test_a_cluster_that_stalled_then_grew_is_reported_at_report_min_cycles(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=10)
+    docs = run(b, [[NEW_L0], [NEW_L0], [grown(NEW_L0, 1.5)], [grown(NEW_L0, 1.5)]])
+    assert [len(d) for d in docs] == [0, 0, 1, 0]
+
+
+def test_a_cluster_growing_at_every_cycle_is_reported_at_its_second(tmp_path, example_path):
     # A box coming into view: each frame adds cells to its cluster.
     b = make(tmp_path, example_path, report_ungrown_min_cycles=10)
-    docs = run(b, [[NEW_L0], [grown(NEW_L0, 1.5)], [grown(NEW_L0, 2.0)], [grown(NEW_L0, 2.0)]])
-    assert [len(d) for d in docs] == [0, 0, 1, 0]
+    docs = run(b, [[NEW_L0], [grown(NEW_L0, 1.5)], [grown(NEW_L0, 2.0)]])
+    assert [len(d) for d in docs] == [0, 1, 0]
+
+
+def test_growing_count_off_waits_for_report_min_cycles(tmp_path, example_path):
+    b = make(tmp_path, example_path, report_ungrown_min_cycles=10, report_growing_min_cycles=0)
+    docs = run(b, [[NEW_L0], [grown(NEW_L0, 1.5)], [grown(NEW_L0, 2.0)]])
+    assert [len(d) for d in docs] == [0, 0, 1]
+
+
+def test_a_growing_cluster_past_the_volume_ratio_stays_one_candidate(tmp_path, example_path):
+    # Live cycles skip maps: between two of them a box's cluster can gain 5x its cells; its bounds
+    # still hold the earlier ones.
+    first = det(NEW_L0.kind, (0.7, -0.25, 0.5), (0.03, 0.07, 0.02))
+    later = det(NEW_L0.kind, (0.75, -0.3, 0.45), (0.1, 0.12, 0.08))
+    assert later.volume_m3 / first.volume_m3 > BridgeConfig().dedup_volume_ratio_max
+    docs = run(make(tmp_path, example_path, report_ungrown_min_cycles=10), [[first], [later]])
+    assert [len(d) for d in docs] == [0, 1]
+    elsewhere = det(NEW_L0.kind, (0.8, -0.3, 0.45), (0.1, 0.12, 0.08))  # does not hold `first`
+    docs = run(make(tmp_path / "b2", example_path, report_ungrown_min_cycles=10), [[first], [elsewhere]])
+    assert [len(d) for d in docs] == [0, 0]
 
 
 def test_a_shrinking_cluster_does_not_count_as_grown(tmp_path, example_path):
@@ -100,13 +125,20 @@ def test_growth_is_per_candidate(tmp_path, example_path):
     far = det(NEW_L0.kind, (0.75, 0.6, 0.45), (0.1, 0.1, 0.08))
     b = make(tmp_path, example_path, report_ungrown_min_cycles=10)
     docs = run(b, [[NEW_L0, far], [grown(NEW_L0, 1.5), far], [grown(NEW_L0, 1.5), far]])
-    assert [len(d) for d in docs] == [0, 0, 1]
-    assert docs[2][0]["center"] == list(NEW_L0.center)
+    assert [len(d) for d in docs] == [0, 1, 0]
+    assert docs[1][0]["center"] == list(NEW_L0.center)
 
 
 def test_one_cycle_config_ignores_the_growth_rule(tmp_path, example_path):
     b = make(tmp_path, example_path, report_min_cycles=1, report_ungrown_min_cycles=10)
     assert [len(d) for d in run(b, [[NEW_L0]])] == [1]
+
+
+def test_a_growing_count_of_one_is_rejected():
+    import pytest
+
+    with pytest.raises(ValueError, match="report_growing_min_cycles"):
+        BridgeConfig(report_growing_min_cycles=1).validate()
 
 
 def test_negative_ungrown_count_is_rejected():

@@ -40,6 +40,10 @@ class BridgeConfig:
     #: detector reports each free region's cells apart; adjacent free regions are 2 x the region
     #: margin apart) [m]; 0 disables.
     merge_exceeding_gap_m: float = 0.05
+    #: Octree mode: exceedings whose bounds overlap are one object. The detector's clusters are
+    #: connected components, so overlapping bounds mean pieces of one volume cut apart by the cells
+    #: the comparison leaves out (the tolerance ring around a modelled post in front of a box).
+    merge_overlapping_exceeding: bool = True
     #: An inconsistency in this cycle is the same as one of the previous cycle (not re-reported)
     #: when the kind and region agree and the centres are within this distance [m] ...
     dedup_distance_m: float = 0.15
@@ -57,6 +61,10 @@ class BridgeConfig:
     #: and off when report_min_cycles is 1. 10: the live bench's walking person needed 6 and 7
     #: (2 runs).
     report_ungrown_min_cycles: int = 10
+    #: ... and only this many (>= 2; 0 = off; off when report_min_cycles is 1) when its cluster
+    #: grew at every cycle after its first: each new view added cells where the model says free,
+    #: which a flicker (one glimpse the map keeps unchanged) does not do (confirmation.py).
+    report_growing_min_cycles: int = 2
     #: Apply confirmed updates to the World Model and write each new version to a file.
     apply_updates: bool = False
     #: An update is confirmed once its inconsistency was seen in this many cycles.
@@ -97,6 +105,11 @@ class BridgeConfig:
         _check(self.confirm_cycles >= 1, "confirm_cycles must be >= 1")
         _check(self.report_min_cycles >= 1, "report_min_cycles must be >= 1")
         _check(self.report_ungrown_min_cycles >= 0, "report_ungrown_min_cycles must be >= 0")
+        _check(
+            self.report_growing_min_cycles == 0 or self.report_growing_min_cycles >= 2,
+            "report_growing_min_cycles must be 0 (off) or >= 2 (growth needs two cycles), got %r"
+            % self.report_growing_min_cycles,
+        )
         _check(
             math.isfinite(self.report_min_age_s) and self.report_min_age_s >= 0,
             "report_min_age_s must be finite and >= 0, got %r" % self.report_min_age_s,

@@ -14,6 +14,12 @@ object stays in view, so each new frame adds cells to its cluster; a person walk
 of the view is one glimpse whose cells the map keeps unchanged (nothing sees them again) until a
 later ray carves them free. Growth is a strict increase of the summed cell volume over the
 previous cycle (pruning merges leaves, it keeps the volume).
+
+``report_growing_min_cycles`` (0 = off; ignored when ``report_min_cycles`` is 1): a candidate
+whose cluster grew at every cycle after its first needs only this many (at least 2). Why: the
+confirmation is evidence accumulated over views, and a cluster that gains cells at each cycle
+gets new evidence from each view, while a fixed count waits for cycles that add nothing. On the
+live pass a box coming into view grows at each of its first cycles (bench/results/live.md).
 """
 
 import itertools
@@ -30,6 +36,7 @@ class Confirmer:
         self._ids = itertools.count(1)
         self._confirmed = set()
         self._grown = set()  # candidates whose cluster grew in some cycle after their first
+        self._stalled = set()  # candidates whose cluster did not grow in some cycle after their first
 
     def seed(self, detection, stamp_s):
         """A track restored from the journal counts as confirmed (a restart must not clear it)."""
@@ -49,9 +56,12 @@ class Confirmer:
         for i, tid in old.items():
             if detections[i].volume_m3 > self._tracker.tracks[tid].detection.volume_m3:
                 self._grown.add(tid)
+            else:
+                self._stalled.add(tid)
         self._tracker.commit(stamp_s, detections, old, new_tracks, ending)
         self._confirmed.difference_update(ending)
         self._grown.difference_update(ending)
+        self._stalled.difference_update(ending)
         passed = []
         for i, det in enumerate(detections):
             tid = matches[i]
@@ -66,6 +76,8 @@ class Confirmer:
         # report_min_cycles 1 is "report at once" (a finished map gives one cycle): nothing grows.
         if min_cycles > 1 and track.track_id not in self._grown:
             min_cycles = max(min_cycles, self.config.report_ungrown_min_cycles)
+        elif min_cycles > 1 and self.config.report_growing_min_cycles and track.track_id not in self._stalled:
+            min_cycles = min(min_cycles, self.config.report_growing_min_cycles)
         return (
             track.cycles_seen >= min_cycles
             and track.last_seen - track.first_seen >= self.config.report_min_age_s

@@ -7,7 +7,9 @@ consecutive cycles keep reporting it (first/last seen, cycle count), and reporte
 
 Two detections are the same inconsistency when the kind agrees, the region ids agree (when both
 name one), the centres are within ``dedup_distance_m`` and the volumes within a factor of
-``dedup_volume_ratio_max``. Matching is greedy, nearest first, one detection per track.
+``dedup_volume_ratio_max``, or, whatever the volumes, the bounds of one hold the other's (an
+object coming into view: its cluster can gain more than that factor between two live cycles and
+still be the same place seen more). Matching is greedy, nearest first, one detection per track.
 """
 
 import math
@@ -88,5 +90,13 @@ class Tracker:
             return None
         va, vb = a.volume_m3, b.volume_m3
         if va > 0 and vb > 0 and max(va, vb) / min(va, vb) > self.config.dedup_volume_ratio_max:
-            return None
+            if not (_holds(a, b) or _holds(b, a)):
+                return None
         return d
+
+
+def _holds(outer, inner, eps_m=1e-6):
+    """True if inner's bounds lie inside outer's."""
+    return all(
+        outer.min[k] - eps_m <= inner.min[k] and inner.max[k] <= outer.max[k] + eps_m for k in range(3)
+    )
