@@ -178,3 +178,49 @@ TEST(Incidence, ConfigValidation)
   c.hfov_deg = 200.0;
   EXPECT_NE(c.validate(), "");
 }
+
+namespace
+{
+/// An exceeding cluster of the cells in [x0, x1) x [0, 0.3) x [0.5, 0.6): a box face in the target.
+scd::Cluster exceedingFace(const octomap::OcTree& tree, double x0, double x1)
+{
+  scd::Cluster c;
+  c.kind = scd::Kind::Exceeding;
+  for (double x = x0 + kRes / 2; x < x1; x += kRes)
+    for (double y = kRes / 2; y < 0.3; y += kRes)
+      c.cells.push_back(scd_test::cellAt(tree, x, y, 0.55));
+  return c;
+}
+}  // namespace
+
+TEST(Incidence, ExceedingWhereTheModelWasOnlyGrazedIsDropped)
+{
+  // The model: clamped free (looked at) over x < 1, one miss (p 0.4, a grazing ray) beyond.
+  auto model = scd_test::freeSpace(kRes, { 0, 0, 0 }, { 1, 1, 1 });
+  for (double x = 1 + kRes / 2; x < 2; x += kRes)
+    for (double y = kRes / 2; y < 1; y += kRes)
+      for (double z = kRes / 2; z < 1; z += kRes)
+        model->setNodeValue(x, y, z, octomap::logodds(0.4), true);
+  scd_test::finish(model.get());
+  // Firm under all, none, 6 of 8 and 4 of 10 columns of cells.
+  std::vector<scd::Cluster> clusters = { exceedingFace(*model, 0.2, 0.8), exceedingFace(*model, 1.2, 1.8),
+                                         exceedingFace(*model, 0.4, 1.2), exceedingFace(*model, 0.6, 1.6) };
+  clusters.push_back(clusters[1]);
+  clusters.back().kind = scd::Kind::Missing;  // only exceeding clusters are tested
+  EXPECT_EQ(scd::dropWeaklyFreeExceeding(&clusters, *model, 0.2, 0.5), 2u);
+  ASSERT_EQ(clusters.size(), 3u);
+  EXPECT_EQ(clusters[0].cells.size(), 18u);
+  EXPECT_EQ(clusters[1].cells.size(), 24u);
+  EXPECT_EQ(clusters[2].kind, scd::Kind::Missing);
+}
+
+TEST(Incidence, ExceedingFractionZeroDropsNothing)
+{
+  auto model = scd_test::freeSpace(kRes, { 0, 0, 0 }, { 1, 1, 1 });
+  model->setNodeValue(0.55, 0.05, 0.55, octomap::logodds(0.4), true);
+  scd_test::finish(model.get());
+  std::vector<scd::Cluster> clusters = { exceedingFace(*model, 0.5, 0.6) };
+  EXPECT_EQ(scd::dropWeaklyFreeExceeding(&clusters, *model, 0.2, 0.0), 0u);
+  EXPECT_EQ(scd::dropWeaklyFreeExceeding(&clusters, *model, 0.2, 0.5), 0u);  // 2 of 3 cells firm
+  EXPECT_EQ(scd::dropWeaklyFreeExceeding(&clusters, *model, 0.2, 0.7), 1u);
+}

@@ -84,6 +84,17 @@ std::size_t dropGrazedMissing(std::vector<Cluster>* clusters, const octomap::OcT
                               const octomap::OcTree& target, const std::vector<CameraView>& views,
                               const HeadOnConfig& config, const EvidenceRule& rule, int min_cells);
 
+/**
+ * Drops the exceeding clusters (octree mode: those with cells) of which less than `min_fraction`
+ * of the volume lies where the `model`'s free claim is firm: free model leaves with occupancy
+ * probability <= firm_free_max_probability. Why: rays grazing a surface (the end face of a
+ * shelf seen edge-on) leave a free claim barely below 0.5, a place the model looked at is
+ * clamped near its lower bound; a live map that sees the surface then looks like a new object.
+ * min_fraction 0 drops nothing. Returns the number of clusters dropped.
+ */
+std::size_t dropWeaklyFreeExceeding(std::vector<Cluster>* clusters, const octomap::OcTree& model,
+                                    double firm_free_max_probability, double min_fraction);
+
 }  // namespace spatial_change_detection
 
 #endif  // SCD_CORE_INCIDENCE_H
