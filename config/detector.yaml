@@ -21,6 +21,9 @@ camera_hfov_deg: 58.0        # [deg] the camera's horizontal field of view (Xtio
 camera_vfov_deg: 45.0        # [deg] its vertical field of view
 camera_max_range_m: 3.5      # [m] farther cells were not in the camera's range
 head_on_max_incidence_deg: 60.0  # [deg] a view this far or farther from the surface normal only grazes the surface
+exceeding_firm_free_min_fraction: 0.5  # octree mode: an exceeding cluster needs this fraction of its volume firmly free in
+                             #       the model (rays that only grazed a surface leave a weak free claim); 0 = no such test
+model_firm_free_max_probability: 0.2  # firmly free: model occupancy probability <= this (4+ net misses at miss 0.4)
 
 # --- Regions mode ---------------------------------------------------------------------------------
 regions_namespace: /regions  # parameter namespace holding {frame_id, regions: {id: {name, center, size, state}}}

@@ -17,6 +17,9 @@ namespace spatial_change_detection
 namespace
 {
 constexpr double kThrottleS = 5.0;  // bad input repeats at sensor rate: log it every few seconds
+// The timer looks for new input this many times per 1/max_rate_hz: a map that arrives just after
+// a look waits a quarter period for its cycle, not a whole one (live latency, bench/results/live.md).
+constexpr double kTicksPerCycle = 4.0;
 const char* const kNeverRead = "<regions not read yet>";
 }
 
@@ -63,9 +66,12 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
       ROS_WARN("regions mode with missing_ratio 0: occupied regions are reported missing only when "
                "occupied/known < missing_ratio, so never; set e.g. 0.2");
   }
-  tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / node_config_.max_rate_hz), &DetectorNode::tick, this);
+  tick_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / (kTicksPerCycle * node_config_.max_rate_hz)),
+                                    &DetectorNode::tick, this);
   silence_timer_ = nh_.createWallTimer(ros::WallDuration(node_config_.input_timeout_s), &DetectorNode::checkSilence,
                                        this);
+  ROS_INFO("exceeding clusters need %.0f %% of their volume firmly free in the model (p <= %.2f)",
+           100.0 * node_config_.exceeding_firm_free_min_fraction, node_config_.model_firm_free_max_probability);
   ROS_INFO("detector_node: mode %s, fixed_frame '%s', max_rate_hz %.2f, regions_namespace %s, algorithm %s, "
            "exceeding_ratio %.3f, "
            "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_width_m %.3f, min_cells %d, tolerance_m %.3f, "
@@ -198,11 +204,14 @@ bool DetectorNode::reloadRegions(std::string* message)
 
 void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
 {
-  if (!dirty_ || !inputsUsable())
+  if (!dirty_ || (ros::WallTime::now() - last_cycle_start_).toSec() < 1.0 / node_config_.max_rate_hz)
+    return;
+  if (!inputsUsable())
     return;
   if (changes_ && changes_->pending(target_.header, target_arrival_))
     return;  // its changes message is on its way: one tick more saves a full comparison
   dirty_ = false;
+  last_cycle_start_ = ros::WallTime::now();
   runCycle();
 }
 
@@ -249,6 +258,13 @@ void DetectorNode::runCycle()
                           EvidenceRule::fromProbabilities(config_.free_max_probability, config_.occupied_min_probability),
                           config_.min_cells);
     ROS_DEBUG("%zu missing clusters only grazed by %zu camera views", dropped, camera_views_->views().size());
+  }
+  if (!regions_mode)
+  {
+    const std::size_t weak = dropWeaklyFreeExceeding(&result.clusters, *model_.tree,
+                                                     node_config_.model_firm_free_max_probability,
+                                                     node_config_.exceeding_firm_free_min_fraction);
+    ROS_DEBUG("%zu exceeding clusters where the model's free claim is weak", weak);
   }
   CycleInfo info;
   info.header = target_.header;

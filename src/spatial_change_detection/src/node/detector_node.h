@@ -72,6 +72,7 @@ private:
   std::unique_ptr<ChangesFeed> changes_;  ///< octree mode with ~incremental
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;
+  ros::WallTime last_cycle_start_;  ///< cycles start at most max_rate_hz apart
   RegionSet regions_;
   std::unique_ptr<CameraViewTracker> camera_views_;  ///< set when ~camera_frame names one
   std::string regions_xml_;        ///< last seen regions params, to notice changes

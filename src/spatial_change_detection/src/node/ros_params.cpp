@@ -79,6 +79,10 @@ std::string NodeConfig::validate() const
     return "~input_timeout_s must be > 0";
   if (!camera_frame.empty() && fixed_frame.empty())
     return "~camera_frame needs a ~fixed_frame to look the camera up in";
+  if (!(exceeding_firm_free_min_fraction >= 0.0 && exceeding_firm_free_min_fraction <= 1.0))
+    return "~exceeding_firm_free_min_fraction must be in [0, 1]";
+  if (!(model_firm_free_max_probability > 0.0 && model_firm_free_max_probability < 0.5))
+    return "~model_firm_free_max_probability must be in (0, 0.5)";
   const std::string head_on_error = head_on.validate();
   if (!head_on_error.empty())
     return "~camera_*/~head_on_*: " + head_on_error;
@@ -102,6 +106,10 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("camera_vfov_deg", config.head_on.vfov_deg, config.head_on.vfov_deg);
   pnh.param("camera_max_range_m", config.head_on.max_range_m, config.head_on.max_range_m);
   pnh.param("head_on_max_incidence_deg", config.head_on.max_incidence_deg, config.head_on.max_incidence_deg);
+  pnh.param("exceeding_firm_free_min_fraction", config.exceeding_firm_free_min_fraction,
+            config.exceeding_firm_free_min_fraction);
+  pnh.param("model_firm_free_max_probability", config.model_firm_free_max_probability,
+            config.model_firm_free_max_probability);
   XmlRpc::XmlRpcValue points;
   if (pnh.getParam("viewpoints_m", points) && !toPoints(points, &config.viewpoints_m))
     config.param_error = "~viewpoints_m must be a list of [x, y, z] points [m]";
