@@ -14,8 +14,7 @@ MAX_RACKS = int(os.environ.get("SCD_BENCH_MAX_RACKS", "1024"))
 ONE_BOX_SIZES = [64, 1024]  # the 1-box-change case: one box removed, the whole map compared again
 RACK_FACE_M2 = 1.2 * 2.0    # aisle-side face of one rack
 RESOLUTION_M = 0.02
-FAST_REPEAT = 7
-FAST_REPEAT_BIG = 3  # from 256 racks on, where one load takes seconds
+FAST_REPEAT = 7  # the trees are loaded once per run, so repeats cost cycles only (0.6 s at 1024 racks)
 THESIS_BUDGET_S = 60.0  # skip thesis where one run is predicted to take longer
 GEB079 = "/usr/share/doc/liboctomap-dev/examples/data/geb079.bt"
 RESULTS = os.path.join("bench", "results", "detector.md")
@@ -69,19 +68,18 @@ def scenes(workdir, n, one_box=False):
         return out, changes, json.load(f)
 
 
-def repeats(n):
-    return FAST_REPEAT if n < 256 else FAST_REPEAT_BIG
-
-
 def bench_racks(workdir):
     rows, thesis_prev = [], None
     for n in [s for s in SIZES if s <= MAX_RACKS]:
         print("run_detector: %d racks: generating" % n, flush=True)
         out, changes, stats = scenes(workdir, n)
         model, target = os.path.join(out, "model.bt"), os.path.join(out, "target.bt")
-        print("run_detector: %d racks: fast x%d" % (n, repeats(n)), flush=True)
-        fast, fast_rss = detect(model, target, "fast", repeats(n), os.path.join(out, "fast.json"))
+        print("run_detector: %d racks: fast x%d" % (n, FAST_REPEAT), flush=True)
+        fast, fast_rss = detect(model, target, "fast", FAST_REPEAT, os.path.join(out, "fast.json"))
+        # The cycle's CPU time (all threads) beside its wall time: the machine is shared, and only the
+        # CPU time is free of what other jobs take; the 1-min load says how much that was.
         row = {"racks": n, "fast_s": fast["timing"]["median_total_s"], "fast_rss": fast_rss, "stats": stats,
+               "fast_cpu_s": fast["timing"]["median_cpu_s"], "load_1min": os.getloadavg()[0],
                "load_s": fast["timing"]["load_s"], "size_mb": os.path.getsize(model) / 1e6,
                "match": match(fast, changes, RESOLUTION_M)}
         # The same comparison on liboctomap's own trees, once: its memory beside ours, and the same clusters.
@@ -117,7 +115,7 @@ def bench_one_box(workdir):
     for n in [s for s in ONE_BOX_SIZES if s <= MAX_RACKS]:
         print("run_detector: %d racks, one box removed: generating" % n, flush=True)
         out, changes, _ = scenes(workdir, n, one_box=True)
-        fast, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", repeats(n),
+        fast, rss = detect(os.path.join(out, "model.bt"), os.path.join(out, "target.bt"), "fast", FAST_REPEAT,
                            os.path.join(out, "fast.json"))
         print("run_detector: %d racks, one box removed: incremental cycle" % n, flush=True)
         inc = incremental_cycle(out, changes[0], FAST_REPEAT)
@@ -141,11 +139,11 @@ def bench_real_map(workdir):
     return {"changes": changes, "report": report, "rss": rss, "match": match(report, changes, report["resolution"])}
 
 
-def growth(rows):
+def growth(rows, key="fast_s"):
     steps = []
     for a, b in zip(rows, rows[1:]):
         doublings = (b["racks"] // a["racks"]).bit_length() - 1
-        steps.append((b["fast_s"] / a["fast_s"]) ** (1.0 / doublings))
+        steps.append((b[key] / a[key]) ** (1.0 / doublings))
     return steps
 
 
@@ -201,18 +199,22 @@ def markdown(rows, one_box, real):
              "Machine: %s, %d cores (shared with other jobs while measured), %s." % (
                  platform.processor() or platform.machine(), os.cpu_count(), platform.platform()),
              "Cycle = compare + cluster + volume filter, as timed inside `detect` (file loading excluded); "
-             "median of %d runs for `fast` (%d from 256 racks on), of 3 (1 rack) or 1 run for `thesis`. Peak memory = peak RSS of the "
+             "median of %d runs for `fast`, of 3 (1 rack) or 1 run for `thesis`. Fast CPU = the same cycles' CPU time "
+             "summed over `detect`'s 2 threads (what other jobs on the machine take from the wall time is not in it); "
+             "load = 1-min load average right after the size's fast runs. Peak memory = peak RSS of the "
              "whole `detect` process (trees loaded + detection); `fast` holds the trees compact (`--trees compact`, "
-             "the default), `thesis` as liboctomap trees." % (FAST_REPEAT, FAST_REPEAT_BIG),
+             "the default), `thesis` as liboctomap trees." % FAST_REPEAT,
              "Detection parameters: the `detect` defaults (robust: tolerance_m 0.04, free_max_probability 0.45, "
              "occupied_min_probability 0.6, missing_ratio 0.05; see the package README).",
              "Scenes: N racks (1.2 x 0.6 x 2.0 m, uprights, 3 shelves, 6 boxes) in rows of 64 along aisles (2 m row pitch), 2 cm voxels, known "
              "free aisle + rack volume, built top-down and pruned; target = model with 3 boxes removed and 3 added.",
              "", "| racks | model .bt [MB] | fast median [ms] | thesis median [ms] | thesis / fast | fast peak RSS [MiB] "
-             "| thesis peak RSS [MiB] | fast growth per doubling | changes found / clusters explained / clusters |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| thesis peak RSS [MiB] | fast growth per doubling | fast CPU median [ms] | fast CPU growth per doubling "
+             "| load | changes found / clusters explained / clusters |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     steps = [None] + growth(rows)
-    for row, step in zip(rows, steps):
+    cpu_steps = [None] + growth(rows, "fast_cpu_s")
+    for row, step, cpu_step in zip(rows, steps, cpu_steps):
         if "thesis_s" in row:
             thesis = "%.1f" % (1e3 * row["thesis_s"])
             ratio = "%.0fx%s" % (row["thesis_s"] / row["fast_s"], "" if row["same"] else " (DIFFERENT clusters!)")
@@ -221,12 +223,15 @@ def markdown(rows, one_box, real):
             thesis = "skipped (predicted %.0f s, quadratic)" % row["thesis_predicted_s"]
             ratio = "~%.0fx (predicted)" % (row["thesis_predicted_s"] / row["fast_s"])
             thesis_rss = "-"
-        lines.append("| %d | %.2f | %.1f | %s | %s | %.0f | %s | %s | %d / %d / %d |" % (
+        lines.append("| %d | %.2f | %.1f | %s | %s | %.0f | %s | %s | %.1f | %s | %.1f | %d / %d / %d |" % (
             row["racks"], row["size_mb"], 1e3 * row["fast_s"], thesis, ratio, row["fast_rss"], thesis_rss,
-            "-" if step is None else "%.2fx" % step, *row["match"]))
+            "-" if step is None else "%.2fx" % step, 1e3 * row["fast_cpu_s"],
+            "-" if cpu_step is None else "%.2fx" % cpu_step, row["load_1min"], *row["match"]))
     doublings = (rows[-1]["racks"] // rows[0]["racks"]).bit_length() - 1
     overall = (rows[-1]["fast_s"] / rows[0]["fast_s"]) ** (1.0 / max(doublings, 1))
-    lines += ["", "Fast growth per doubling of map size, 1 -> %d racks overall: %.2fx." % (rows[-1]["racks"], overall),
+    overall_cpu = (rows[-1]["fast_cpu_s"] / rows[0]["fast_cpu_s"]) ** (1.0 / max(doublings, 1))
+    lines += ["", "Fast growth per doubling of map size, 1 -> %d racks overall: %.2fx (CPU time: %.2fx)." % (
+        rows[-1]["racks"], overall, overall_cpu),
               "Targets (issue 3): 1 rack < 10 ms, 64 racks < 200 ms, fast >= 50x thesis at 16 racks, growth <= 2.2x. "
               "Issue 13: 64 racks <= 40 ms, 1024 racks <= 1 s with <= 2 GiB peak, growth per doubling <= 2.2x."]
     lines += memory_section(rows) + one_box_section(one_box)

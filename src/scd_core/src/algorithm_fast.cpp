@@ -161,16 +161,8 @@ public:
     }
   }
 
-private:
-
-  /// Whether a count of this one leaf of `other` ({1, 0}, {1, 1} or {0, 0}) can fail the ratio test.
-  bool leafMayContradict(const NodeOf<Tree>* leaf) const
-  {
-    OverlapCount count;
-    countSubtree(other_, leaf, rule_, &count);
-    return contradicts(count, ratio_);
-  }
-
+  /// The leaf `node` (on `cell`) against `peer`, the node of `other` at depth `peer_depth` on or
+  /// around it: its occupied cells (cut to the clip box) that the ratio test flags are kept.
   void leaf(const NodeOf<Tree>* node, const NodeOf<Tree>* peer, int peer_depth, const Cell& cell)
   {
     Cell leaf = cell;
@@ -187,6 +179,15 @@ private:
     clipCell(leaf, *clip_, resolution_, &pieces_);
     for (const Cell& piece : pieces_)
       check(piece, peer, peer_depth);
+  }
+
+private:
+  /// Whether a count of this one leaf of `other` ({1, 0}, {1, 1} or {0, 0}) can fail the ratio test.
+  bool leafMayContradict(const NodeOf<Tree>* leaf) const
+  {
+    OverlapCount count;
+    countSubtree(other_, leaf, rule_, &count);
+    return contradicts(count, ratio_);
   }
 
   void check(const Cell& cell, const NodeOf<Tree>* peer, int peer_depth)
@@ -221,12 +222,24 @@ void visitBoth(const Tree& target, const Tree& model, const NodeOf<Tree>* a,
     missing->visit(b, a, cell.depth, cell);
     return;
   }
+  // A child on one side only is unknown on the other: neither walk goes there.
   for (unsigned pos = 0; pos < 8; ++pos)
   {
-    // A child on one side only is unknown on the other: neither walk goes there.
-    if (target.nodeChildExists(a, pos) && model.nodeChildExists(b, pos))
-      visitBoth(target, model, target.getNodeChild(a, pos), model.getNodeChild(b, pos),
-                cell.child(static_cast<int>(pos)), exceeding, missing);
+    if (!target.nodeChildExists(a, pos) || !model.nodeChildExists(b, pos))
+      continue;
+    const NodeOf<Tree>* child_a = target.getNodeChild(a, pos);
+    const NodeOf<Tree>* child_b = model.getNodeChild(b, pos);
+    const Cell child = cell.child(static_cast<int>(pos));
+    // Most pairs are two leaves (the maps mostly agree): both walks' leaf step here, without the
+    // recursion's frame and checks.
+    if (!target.nodeHasChildren(child_a) && !model.nodeHasChildren(child_b) && exceeding->inClip(child) &&
+        missing->inClip(child))
+    {
+      exceeding->leaf(child_a, child_b, child.depth, child);
+      missing->leaf(child_b, child_a, child.depth, child);
+      continue;
+    }
+    visitBoth(target, model, child_a, child_b, child, exceeding, missing);
   }
 }
 

@@ -55,7 +55,8 @@ def test_moved_box_gives_one_exceeding_and_one_missing_cluster(tmp_path, moved_b
     assert exceeding["volume"] == pytest.approx(0.027)
     assert exceeding["min"] == pytest.approx([1.2, 0.2, 0.2]) and exceeding["max"] == pytest.approx([1.5, 0.5, 0.5])
     assert exceeding["cells"] >= 1
-    assert set(report["timing"]) >= {"load_s", "compare_s", "cluster_s", "total_s", "median_total_s"}
+    assert set(report["timing"]) >= {"load_s", "compare_s", "cluster_s", "total_s", "median_total_s",
+                                     "median_cpu_s"}
 
 
 def test_volume_threshold_and_searchable_box_apply(tmp_path, moved_box):

@@ -1,6 +1,7 @@
 #include "detect_app.h"
 
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <utility>
@@ -151,6 +152,9 @@ int runDetect(const CliOptions& o, std::ostream& err)
   report.resolution_m = in.compact_target ? in.compact_target->getResolution() : in.target->getResolution();
   for (int i = 0; i < o.repeat; ++i)
   {
+    // CPU time of all threads beside the wall time: on a shared machine the wall time also holds
+    // the time other jobs took from us, the CPU time only our work.
+    const std::clock_t cpu_start = std::clock();
     if (in.compact_model)
       report.result = detectOctreeChanges(*in.compact_model, *in.compact_target, report.config);
     else
@@ -162,6 +166,7 @@ int runDetect(const CliOptions& o, std::ostream& err)
       return 1;
     }
     report.cycles_s.push_back(report.result.timing.total_s);
+    report.cycles_cpu_s.push_back(static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
   }
   std::ofstream out(o.json_path);
   writeReportJson(report, out);

@@ -81,7 +81,7 @@ void writeTiming(const RunReport& r, std::ostream& out)
       << ", \"cluster_s\": " << number(t.cluster_s) << ", \"total_s\": " << number(t.total_s)
       << ", \"repeat\": " << r.cycles_s.size() << ", \"median_total_s\": " << number(median(r.cycles_s))
       << ", \"min_total_s\": " << number(r.cycles_s.empty() ? 0.0 : *std::min_element(r.cycles_s.begin(), r.cycles_s.end()))
-      << "},\n";
+      << ", \"median_cpu_s\": " << number(median(r.cycles_cpu_s)) << "},\n";
 }
 }  // namespace
 

@@ -18,6 +18,7 @@ struct RunReport
   DetectionConfig config;
   double load_s = 0.0;            ///< reading the files [s]
   std::vector<double> cycles_s;   ///< total time of every repetition [s]
+  std::vector<double> cycles_cpu_s;  ///< CPU time of every repetition, all threads [s]
   DetectionResult result;         ///< of the last repetition
 };
 

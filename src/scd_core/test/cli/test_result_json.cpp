@@ -27,3 +27,16 @@ TEST(ResultJson, NonFiniteNumbersAreWrittenAsNullNotNan)
   EXPECT_NE(json.find("\"resolution\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"volume\": null"), std::string::npos) << json;
 }
+
+TEST(ResultJson, TimingGivesTheMedianCpuTimeOfTheCycles)
+{
+  scd::RunReport report;
+  // Binary fractions: written exactly by %.17g.
+  report.cycles_s = { 1.5, 0.5, 0.75 };
+  report.cycles_cpu_s = { 0.375, 0.125, 0.25 };
+  std::ostringstream out;
+  scd::writeReportJson(report, out);
+  const std::string json = out.str();
+  EXPECT_NE(json.find("\"median_total_s\": 0.75,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"median_cpu_s\": 0.25}"), std::string::npos) << json;
+}
