@@ -168,10 +168,19 @@ public:
     bool markFree(std::int64_t i) const
     {
       const std::uint8_t before = __atomic_load_n(&cells[i], __ATOMIC_RELAXED);
-      const bool is_new = (before & (kMarkFree | kMarkOccupied)) == 0;
-      std::uint8_t* target = is_new ? &cells[i] : scratch;
+      const unsigned seen = before & (kMarkFree | kMarkOccupied);
+      std::uint8_t* target = scratch;
+#if defined(__x86_64__)
+      // A conditional move the compiler cannot turn back into a branch (GCC did, in the hot loop).
+      asm("test %[seen], %[seen]\n\tcmovz %[cell], %[target]"
+          : [target] "+r"(target)
+          : [seen] "r"(seen), [cell] "r"(&cells[i])
+          : "cc");
+#else
+      target = seen == 0 ? &cells[i] : scratch;
+#endif
       __atomic_store_n(target, std::uint8_t(before | kMarkFree), __ATOMIC_RELAXED);
-      return is_new;
+      return seen == 0;
     }
   };
   FreeMarker freeMarker(std::uint8_t* scratch) const { return { cells_, scratch }; }
