@@ -36,6 +36,26 @@ constexpr std::array<std::uint16_t, 8> makeSpread3()
 }
 constexpr std::array<std::uint16_t, 8> kSpread3 = makeSpread3();
 
+constexpr std::uint64_t kLowBytes = 0x0101010101010101ull;
+
+/** Bit 0 of each byte of v (each byte 0 or 1) to bit i for byte i. */
+inline unsigned gatherLowBits(std::uint64_t v)
+{
+  return unsigned((v * 0x0102040810204080ull) >> 56);
+}
+
+/** Bits b of a 4-bit x mask at the Morton offsets of x = b (0, 1, 8, 9). */
+constexpr std::array<std::uint64_t, 16> makeNibbleSpread()
+{
+  std::array<std::uint64_t, 16> t{};
+  for (unsigned v = 0; v < 16; ++v)
+    for (unsigned b = 0; b < 4; ++b)
+      if (v & (1u << b))
+        t[v] |= std::uint64_t(1) << kSpread3[b];
+  return t;
+}
+constexpr std::array<std::uint64_t, 16> kNibbleSpread = makeNibbleSpread();
+
 class Drain
 {
 public:
@@ -94,23 +114,25 @@ private:
     std::uint64_t marked[8] = {}, occupied[8] = {};
     for (unsigned r = 0; r < 64; ++r)
     {
-      std::uint64_t row = rows[r];
+      const std::uint64_t row = rows[r];
       if (row == 0)
         continue;
-      const unsigned yz = (kSpread3[r & 7u] << 1) | (kSpread3[r >> 3] << 2);
       std::memset(cells + first + (r & 7u) * strides[1] + (r >> 3) * strides[2], 0, sizeof row);
-      while (row != 0)
-      {
-        const unsigned x = unsigned(__builtin_ctzll(row)) >> 3;
-        const unsigned flags = unsigned(row >> (8 * x)) & 0xffu;
-        row &= ~(std::uint64_t(0xff) << (8 * x));
-        if ((flags & (kMarkFree | kMarkOccupied)) == 0)
-          continue;  // an endpoint seen but not updated (out of range or outside the crop box)
-        const unsigned m = kSpread3[x] | yz;
-        marked[m >> 6] |= std::uint64_t(1) << (m & 63u);
-        if (flags & kMarkOccupied)
-          occupied[m >> 6] |= std::uint64_t(1) << (m & 63u);
-      }
+      // All 8 voxels of the row at once (a loop per marked byte had a trip count no branch
+      // predictor guesses): one bit per voxel, x = bit x. Endpoints seen but not updated (out of
+      // range or outside the crop box) carry neither flag.
+      static_assert(kMarkFree == 1 && kMarkOccupied == 2, "the flags are bits 0 and 1 of each byte");
+      const std::uint64_t flags = row & kLowBytes * (kMarkFree | kMarkOccupied);
+      const unsigned updated = gatherLowBits((flags | (flags >> 1)) & kLowBytes);
+      const unsigned hit = gatherLowBits((row >> 1) & kLowBytes);
+      // In Morton order within the brick, x = 0..3 of a row lands in word yz >> 6 at offsets
+      // {0, 1, 8, 9} from yz & 63, and x = 4..7 likewise one word up (yz never has bit 6).
+      const unsigned yz = (kSpread3[r & 7u] << 1) | (kSpread3[r >> 3] << 2);
+      const unsigned w = yz >> 6, at = yz & 63u;
+      marked[w] |= kNibbleSpread[updated & 15u] << at;
+      marked[w + 1] |= kNibbleSpread[updated >> 4] << at;
+      occupied[w] |= kNibbleSpread[hit & 15u] << at;
+      occupied[w + 1] |= kNibbleSpread[hit >> 4] << at;
     }
     const std::uint64_t base = updateCode(corner, false);  // the corner's low 3 bits per axis are 0
     for (unsigned w = 0; w < 8; ++w)
