@@ -15,6 +15,7 @@
   <exec_depend>scd_common</exec_depend>
 
   <test_depend>octomap</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>std_msgs</test_depend>

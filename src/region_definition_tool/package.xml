@@ -28,6 +28,7 @@
   <exec_depend>scd_msgs</exec_depend>
   <exec_depend>scd_common</exec_depend>
 
+  <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -25,6 +25,7 @@
   <test_depend>geometry_msgs</test_depend>
   <test_depend>rostest</test_depend>
   <exec_depend>scenario_sim</exec_depend>
+  <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-pytest</test_depend>
   <!-- fleet.test runs launch/fleet.launch -->
   <test_depend>spatial_change_detection</test_depend>

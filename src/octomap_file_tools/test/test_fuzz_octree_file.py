@@ -8,15 +8,13 @@ import glob
 import os
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from octomap_file_tools.octree_file import (BINARY_HEADER, FULL_HEADER, OctreeFileError, parse_octree_bytes,
                                             serialise_octree)
+from scd_common.testing.fuzz import FUZZ
 
-EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "300"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize="FUZZ_EXAMPLES" not in os.environ,
-                suppress_health_check=list(HealthCheck))
 CORPUS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "fuzz", "corpus")
 
 

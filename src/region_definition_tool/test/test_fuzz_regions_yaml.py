@@ -9,15 +9,13 @@ import os
 
 import pytest
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from region_definition_tool.regions import load_regions
 from region_definition_tool.yaml_io import FormatError
+from scd_common.testing.fuzz import FUZZ, file_inputs, write_input
 
-EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "300"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize="FUZZ_EXAMPLES" not in os.environ,
-                suppress_health_check=list(HealthCheck))
 EXAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "config", "regions_example.yaml")
 
 with open(EXAMPLE, "rb") as _f:
@@ -48,21 +46,10 @@ def swapped(draw):
     return yaml.safe_dump(doc).encode()
 
 
-@st.composite
-def mutated(draw):
-    content = bytearray(TEXT)
-    for _ in range(draw(st.integers(1, 4))):
-        pos = draw(st.integers(0, len(content) - 1))
-        content[pos:pos + draw(st.integers(0, 3))] = draw(st.binary(max_size=4))
-    return bytes(content)
-
-
 @FUZZ
-@given(content=swapped() | mutated() | st.binary(max_size=200))
+@given(content=file_inputs(TEXT, swapped()))
 def test_fuzz_load_regions(tmp_path_factory, content):
-    path = os.path.join(str(tmp_path_factory.getbasetemp()), "fuzz_regions.yaml")
-    with open(path, "wb") as f:
-        f.write(content)
+    path = write_input(tmp_path_factory, "fuzz_regions.yaml", content)
     try:
         regions = load_regions(path)
     except FormatError:

@@ -5,14 +5,12 @@ FUZZ_EXAMPLES sets the number of examples (CI: a few hundred, fixed seed; `make 
 import os
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from scd_common.pcd import PcdError, read_pcd_fields, write_pcd
+from scd_common.testing.fuzz import FUZZ, write_input
 
-EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "300"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize="FUZZ_EXAMPLES" not in os.environ,
-                suppress_health_check=list(HealthCheck))
 
 _KEYS = ["VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"]
 _WORDS = ["x", "y", "z", "rgb", "_", "F", "U", "I", "1", "2", "4", "8", "0", "-1", "3", "4294967295",
@@ -53,7 +51,6 @@ SEEDS = _valid_files()
 @FUZZ
 @given(data=st.data())
 def test_fuzz_read_pcd_fields(tmp_path_factory, data):
-    directory = str(tmp_path_factory.getbasetemp())
     kind = data.draw(st.sampled_from(["structured", "mutated", "raw"]))
     if kind == "structured":
         content = data.draw(pcd_files())
@@ -65,9 +62,7 @@ def test_fuzz_read_pcd_fields(tmp_path_factory, data):
         content = bytes(content[: data.draw(st.integers(0, len(content)))])
     else:
         content = data.draw(st.binary(max_size=512))
-    path = os.path.join(directory, "fuzz.pcd")
-    with open(path, "wb") as f:
-        f.write(content)
+    path = write_input(tmp_path_factory, "fuzz.pcd", content)
     try:
         fields, width, height = read_pcd_fields(path)
     except PcdError:

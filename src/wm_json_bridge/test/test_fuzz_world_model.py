@@ -6,17 +6,13 @@ byte, and raw text. FUZZ_EXAMPLES sets the number of examples (CI: a few hundred
 """
 import copy
 import json
-import os
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from conftest import EXAMPLE
+from scd_common.testing.fuzz import FUZZ, file_inputs, write_input
 from wm_json_bridge.model import WorldModel, WorldModelError
-
-EXAMPLES = int(os.environ.get("FUZZ_EXAMPLES", "300"))
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize="FUZZ_EXAMPLES" not in os.environ,
-                suppress_health_check=list(HealthCheck))
 
 with open(EXAMPLE, encoding="utf-8") as _f:
     DOC = json.load(_f)
@@ -54,21 +50,10 @@ def swapped(draw):
     return json.dumps(doc).encode()
 
 
-@st.composite
-def mutated(draw):
-    content = bytearray(TEXT)
-    for _ in range(draw(st.integers(1, 4))):
-        pos = draw(st.integers(0, len(content) - 1))
-        content[pos:pos + draw(st.integers(0, 3))] = draw(st.binary(max_size=4))
-    return bytes(content)
-
-
 @FUZZ
-@given(content=swapped() | mutated() | st.binary(max_size=200))
+@given(content=file_inputs(TEXT, swapped()))
 def test_fuzz_world_model_load(tmp_path_factory, content):
-    path = os.path.join(str(tmp_path_factory.getbasetemp()), "fuzz_wm.json")
-    with open(path, "wb") as f:
-        f.write(content)
+    path = write_input(tmp_path_factory, "fuzz_wm.json", content)
     try:
         model = WorldModel.load(path)
     except WorldModelError:
