@@ -17,6 +17,7 @@ from tf2_msgs.msg import TFMessage
 from camera_calibration_3pt.files import CameraPoints, ToolPoints
 from camera_calibration_3pt.solver import Pose, rotation_angle_deg
 from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
+from scd_common.testing import polling
 
 TIP_OFFSET = np.array([0.0, 0.0, 0.12])             # tool tip in ee_link (matches the .test)
 TRUE_EE_CAM = Pose((0.06, -0.03, 0.05), quaternion_from_matrix(matrix_from_quaternion((0.05, 0.2, -0.1, 0.97))))
@@ -26,13 +27,7 @@ DOWN = quaternion_from_matrix(np.diag([1.0, -1.0, -1.0]))  # tool z pointing at 
 
 
 def wait_for(predicate, timeout_s=15.0, what="condition"):
-    deadline = time.time() + timeout_s
-    while time.time() < deadline and not rospy.is_shutdown():
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError(f"timed out waiting for {what}")
+    return polling.wait_for(predicate, timeout_s, what, stop=rospy.is_shutdown)
 
 
 def compose(a: Pose, b: Pose) -> Pose:

@@ -8,6 +8,7 @@ import time
 
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
+from scd_common.testing import polling
 from visualization_msgs.msg import InteractiveMarkerFeedback, InteractiveMarkerInit, InteractiveMarkerUpdate
 
 CLIENT_ID = "/rviz_under_test/InteractiveMarkers"
@@ -17,14 +18,8 @@ NEW_MARKER_GUARD_S = 1.2
 
 
 def wait_for(predicate, timeout_s=10.0, what="condition"):
-    """Poll ``predicate`` until true; raise AssertionError naming ``what`` if it never is."""
-    deadline = time.time() + timeout_s
-    while time.time() < deadline and not rospy.is_shutdown():
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError(f"timed out waiting for {what}")
+    """``polling.wait_for`` that also gives up when rospy shuts down."""
+    return polling.wait_for(predicate, timeout_s, what, stop=rospy.is_shutdown)
 
 
 class MarkerDriver:
