@@ -12,6 +12,7 @@ from camera_calibration_3pt.files import CameraPoints, Calibration, FileFormatEr
 from camera_calibration_3pt.phase3_main import run
 from camera_calibration_3pt.solver import Pose, rotation_angle_deg
 from scd_common.rotations import matrix_from_quaternion, quaternion_from_matrix
+from scd_common.testing.files import load_error
 
 TRUE = Pose((0.05, -0.02, 0.08), quaternion_from_matrix(matrix_from_quaternion((0.1, -0.7, 0.2, 0.6))))
 ARM = Pose((0.4, 0.1, 1.2), quaternion_from_matrix(matrix_from_quaternion((0.0, 0.9, 0.1, 0.3))))
@@ -71,20 +72,16 @@ def test_failed_save_keeps_the_old_file_and_leaves_no_temporary(tmp_path, monkey
     ("points: [[0, 0, 0\n", "not valid YAML"),
 ])
 def test_bad_tool_points_file_gives_clear_error(tmp_path, content, message):
-    path = tmp_path / "bad.yaml"
-    path.write_text(content)
-    with pytest.raises(FileFormatError, match=message):
-        ToolPoints.load(str(path))
+    load_error(ToolPoints.load, tmp_path / "bad.yaml", content, FileFormatError, message)
 
 
 def test_bad_calibration_file_gives_clear_error(tmp_path):
     path = tmp_path / "calibration.yaml"
-    path.write_text("parent_frame: ee_link\nchild_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 2]\n")
-    with pytest.raises(FileFormatError, match="unit quaternion"):
-        Calibration.load(str(path))
-    path.write_text("child_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 1]\n")
-    with pytest.raises(FileFormatError, match="parent_frame"):
-        Calibration.load(str(path))
+    load_error(Calibration.load, path,
+               "parent_frame: ee_link\nchild_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 2]\n",
+               FileFormatError, "unit quaternion")
+    load_error(Calibration.load, path, "child_frame: camera_link\ntranslation: [0, 0, 0]\nrotation: [0, 0, 0, 1]\n",
+               FileFormatError, "parent_frame")
     with pytest.raises(FileFormatError, match="cannot read"):
         Calibration.load(str(tmp_path / "missing.yaml"))
 

@@ -6,6 +6,7 @@ import stat
 import pytest
 import yaml
 from scd_common.boxes import Box
+from scd_common.testing.files import load_error
 
 from region_definition_tool.regions import OCCUPIED, RegionSet, load_regions, save_regions
 from region_definition_tool.searchable_space import (SearchableSpace, load_searchable_space,
@@ -66,10 +67,7 @@ def test_regions_file_is_rosparam_loadable_text(tmp_path):
 ])
 def test_invalid_searchable_yaml_gives_clear_error(tmp_path, content, message):
     path = tmp_path / "bad.yaml"
-    path.write_text(content)
-    with pytest.raises(FormatError, match=message) as info:
-        load_searchable_space(str(path))
-    assert str(path) in str(info.value)
+    assert str(path) in str(load_error(load_searchable_space, path, content, FormatError, message))
 
 
 @pytest.mark.parametrize("content,message", [
@@ -80,10 +78,7 @@ def test_invalid_searchable_yaml_gives_clear_error(tmp_path, content, message):
     ("regions: [1, 2]\n", "expected a mapping"),
 ])
 def test_invalid_regions_yaml_gives_clear_error(tmp_path, content, message):
-    path = tmp_path / "bad.yaml"
-    path.write_text(content)
-    with pytest.raises(FormatError, match=message):
-        load_regions(str(path))
+    load_error(load_regions, tmp_path / "bad.yaml", content, FormatError, message)
 
 
 def test_missing_file_gives_clear_error(tmp_path):
