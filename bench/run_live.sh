@@ -83,7 +83,27 @@ stop_nodes() {
 }
 pids=()
 trap stop_nodes EXIT
+# The builder alone on the pass at half rate, every map recorded: bench/live/stages.py compares
+# them frame by frame with what the live chain did (where the added box's latency goes).
+record_maps() {
+  local port=$((20000 + RANDOM % 20000))
+  export ROS_MASTER_URI=http://localhost:$port
+  roscore -p "$port" >"$out/roscore_maps.log" 2>&1 &
+  pids=($!)
+  sleep 3
+  rosparam set /use_sim_time true
+  rosbag record -q -O "$out/maps.bag" /octomap_full >"$out/rosbag_maps.log" 2>&1 &
+  pids+=($!)
+  roslaunch launch/build_octree.launch bag:="$out/after.bag" resolution:=0.02 config:="$out/builder.yaml" rate:=0.5 \
+    exit_at_end:=true >"$out/builder_maps.log" 2>&1 || true
+  sleep 2
+  stop_nodes
+}
 live_pass aisle "$out/after.bag"
 live_pass walker "$out/walker.bag" --title "The same pass with a person walking through the aisle" \
   --walker-bounds="$(cat "$out/walker_bounds.txt")"
-cat "$out/aisle.md" <(echo) "$out/walker.md" >"${LIVE_RESULT:-bench/results/live.md}"
+record_maps
+bench/live/stages.py --maps "$out/maps.bag" --model "$out/before.ot" --view "$out/view_added.json" --object box_new \
+  --truth "$out/after_truth.yaml" --live-cycles "$out/inconsistencies_aisle.bag" --wm-model "$model" \
+  --out "$out/stages.md" >/dev/null
+cat "$out/aisle.md" <(echo) "$out/walker.md" <(echo) "$out/stages.md" >"${LIVE_RESULT:-bench/results/live.md}"

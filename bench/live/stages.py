@@ -118,7 +118,9 @@ def main():
             if f not in window:
                 continue
             body = msg.data if isinstance(msg.data, bytes) else array.array("b", msg.data).tobytes()  # int8[]
-            occupied = sum(1 for _, _, v in leaves_in_box(body, msg.resolution, lo, hi) if v >= occ_min)
+            # The box shrunk by half a leaf: the shelf it stands on is not the box.
+            inner = ([v + 0.5 * msg.resolution for v in lo], [v - 0.5 * msg.resolution for v in hi])
+            occupied = sum(1 for _, _, v in leaves_in_box(body, msg.resolution, *inner) if v >= occ_min)
             ot = os.path.join(tmp, "target.ot")
             write_ot(ot, body, msg.resolution)
             raw = on_object(detect(a.model, ot, no_filter + a.detect_arg, tmp), lo, hi)
@@ -139,9 +141,10 @@ def main():
         "## Where the added object's latency goes (%s, first view frame %d)" % (a.object, first),
         "",
         "Written by `bench/live/stages.py`. Per frame: pixels on the object (noise-free ray cast); occupied"
-        " leaves (p >= %.1f) of the builder's map inside its box; the detect CLI on (model, that map):"
+        " leaves (p >= %.1f) of the builder's map inside its box (shrunk by half a leaf); the detect CLI on (model, that map):"
         " the biggest exceeding cluster over the box with the size filter off, then with the live"
-        " filter (min_cells 10, min_extent 0.05 m, min_width 0.04 m): cells and its two largest sides"
+        " filter (min_cells 10, min_extent 0.05 m, min_width 0.04 m; not the node's model-evidence test):"
+        " cells and its two largest sides"
         " (+n: more clusters over the box); the live detector's cycle on that frame's map (- : none"
         " ran on it)." % OCCUPIED_MIN_PROBABILITY,
         "",

@@ -69,8 +69,12 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
       [this](const sensor_msgs::PointCloud2ConstPtr& c, tf2_ros::filter_failure_reasons::FilterFailureReason why) {
         onDropped(c, why);
       });
-  binary_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_binary", 1, true);
-  full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>("octomap_full", 1, true);
+  binary_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>(
+      "octomap_binary", 1, [this](const ros::SingleSubscriberPublisher&) { onMapSubscriber(true); },
+      ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
+  full_pub_ = nh_.advertise<octomap_compat_msgs::Octomap>(
+      "octomap_full", 1, [this](const ros::SingleSubscriberPublisher&) { onMapSubscriber(false); },
+      ros::SubscriberStatusCallback(), ros::VoidConstPtr(), true);
   markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
   changes_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("changed_cells", 5);
   // Latched: a detector that joins late pairs the latched map with its changes message.
@@ -87,6 +91,11 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   reconfigure_.setCallback([this](OctreeBuilderConfig& c, std::uint32_t level) { onReconfigure(c, level); });
   if (config_.publish_rate_hz > 0.)
     publish_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.publish_rate_hz), &OctreeBuilder::onPublishTimer, this);
+  else  // a map held while clouds waited goes out even if no cloud follows (wall time: a bag's clock stops)
+    hold_timer_ = nh_.createWallTimer(ros::WallDuration(kMaxHoldS), [this](const ros::WallTimerEvent&) {
+      if (dirty_)
+        publishMaps();
+    });
   last_now_ = ros::Time::now();
   clock_check_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &OctreeBuilder::onClockCheck, this);
   diagnostics_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &OctreeBuilder::onDiagnosticsTimer, this);
@@ -145,8 +154,19 @@ void OctreeBuilder::onCloud(const sensor_msgs::PointCloud2ConstPtr& cloud)
     ROS_ERROR_THROTTLE(5.0, "octree_builder: skipped a cloud from '%s': %s", cloud->header.frame_id.c_str(), e.what());
     return;
   }
-  if (config_.publish_rate_hz <= 0.)
+  if (config_.publish_rate_hz <= 0. && caughtUp(cloud->header.stamp))
     publishMaps();
+}
+
+bool OctreeBuilder::caughtUp(const ros::Time& stamp) const
+{
+  // Serialising a 2 cm aisle map costs about as much as integrating a QVGA cloud: a builder that
+  // publishes after every cloud while clouds wait falls further behind at each one (the live
+  // bench's lag grew to 1 s). Behind, it integrates the waiting clouds and publishes once caught
+  // up, and at least every kMaxHoldS so a map still goes out.
+  const ros::Time now = ros::Time::now();
+  return (now - stamp).toSec() <= kBehindS || (now - last_publication_).toSec() >= kMaxHoldS ||
+         now < last_publication_;
 }
 
 IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin, const DepthFrame* frame)
@@ -252,23 +272,34 @@ bool OctreeBuilder::mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) c
 
 void OctreeBuilder::publishMaps()
 {
+  last_publication_ = ros::Time::now();
   // One stamp for the maps and their changes message: the detector pairs them by it.
   const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
   publishChanges(stamp);
-  octomap_compat_msgs::Octomap msg;
-  if (mapMessage(true, &msg))
-  {
-    msg.header.stamp = stamp;
-    binary_pub_.publish(msg);
-  }
-  if (mapMessage(false, &msg))
-  {
-    msg.header.stamp = stamp;
-    full_pub_.publish(msg);
-  }
+  publishMap(binary_pub_, true, stamp, &binary_stale_);
+  publishMap(full_pub_, false, stamp, &full_stale_);
   if (markers_pub_.getNumSubscribers() > 0)  // only build the cubes when RViz is watching
-    markers_pub_.publish(occupiedCellMarkers(*tree_, config_.frame_id, msg.header.stamp));
+    markers_pub_.publish(occupiedCellMarkers(*tree_, config_.frame_id, stamp));
   dirty_ = false;
+}
+
+void OctreeBuilder::publishMap(const ros::Publisher& pub, bool binary, const ros::Time& stamp, bool* stale)
+{
+  octomap_compat_msgs::Octomap msg;
+  *stale = pub.getNumSubscribers() == 0;
+  if (*stale || !mapMessage(binary, &msg))
+    return;
+  msg.header.stamp = stamp;
+  pub.publish(msg);
+}
+
+void OctreeBuilder::onMapSubscriber(bool binary)
+{
+  // Called from the spinner thread, as the cloud callbacks: the tree is not being written.
+  bool* stale = binary ? &binary_stale_ : &full_stale_;
+  if (*stale)
+    publishMap(binary ? binary_pub_ : full_pub_, binary, last_stamp_.isZero() ? ros::Time::now() : last_stamp_,
+               stale);
 }
 
 void OctreeBuilder::publishChanges(const ros::Time& stamp)

@@ -147,7 +147,19 @@ void DetectorNode::targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& 
 {
   target_heard_ = true;
   target_arrival_ = ros::WallTime::now();
-  decode(*msg, "target", &target_);
+  // Decoded when a cycle runs: a live builder sends maps faster than cycles run, and decoding a
+  // 2 cm aisle map costs about as much as comparing it; the maps a cycle skips cost nothing.
+  latest_target_ = msg;
+  dirty_ = true;
+}
+
+bool DetectorNode::decodeLatestTarget()
+{
+  if (!latest_target_)
+    return true;
+  const bool ok = decode(*latest_target_, "target", &target_);
+  latest_target_.reset();
+  return ok;
 }
 
 bool DetectorNode::reloadService(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
@@ -206,6 +218,11 @@ void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
 {
   if (!dirty_ || (ros::WallTime::now() - last_cycle_start_).toSec() < 1.0 / node_config_.max_rate_hz)
     return;
+  if (!decodeLatestTarget())
+  {
+    dirty_ = false;  // a refused map: the tree compared last is unchanged
+    return;
+  }
   if (!inputsUsable())
     return;
   if (changes_ && changes_->pending(target_.header, target_arrival_))

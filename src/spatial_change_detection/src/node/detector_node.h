@@ -41,6 +41,8 @@ private:
   void modelCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg);
   void targetCallback(const octomap_compat_msgs::Octomap::ConstPtr& msg);
   bool decode(const octomap_compat_msgs::Octomap& msg, const std::string& what, TreeInput* input);
+  /// Decodes the map that arrived last, if any; false if it was refused.
+  bool decodeLatestTarget();
   void reconfigure(DetectorConfig& dynamic, uint32_t level);
   bool reloadService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   void checkRegions(const ros::WallTimerEvent& event);
@@ -69,6 +71,7 @@ private:
   ros::WallTimer tick_timer_, regions_timer_, silence_timer_;
   bool model_heard_ = false, target_heard_ = false;  ///< a message arrived (even a refused one)
   TreeInput model_, target_;
+  octomap_compat_msgs::Octomap::ConstPtr latest_target_;  ///< arrived, not decoded yet
   std::unique_ptr<ChangesFeed> changes_;  ///< octree mode with ~incremental
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;

@@ -78,6 +78,13 @@ private:
   IntegrationStats integrateTracked(const octomap::point3d& origin, const DepthFrame* frame = nullptr);
   /** Fills msg with the map (binary or full); false on a serialisation error (logged). */
   bool mapMessage(bool binary, octomap_compat_msgs::Octomap* msg) const;
+  /// Serialises and publishes one map only while someone listens (a 2 cm aisle map costs tens of
+  /// ms per form and cloud); otherwise marks it stale for onMapSubscriber().
+  void publishMap(const ros::Publisher& pub, bool binary, const ros::Time& stamp, bool* stale);
+  /// A new subscriber to a map skipped since: the latched message is old, publish the current one.
+  void onMapSubscriber(bool binary);
+  /// publish_rate_hz <= 0: whether to publish after the cloud of `stamp` (not while clouds wait).
+  bool caughtUp(const ros::Time& stamp) const;
   bool onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onGetBinary(octomap_compat_msgs::GetOctomap::Request&, octomap_compat_msgs::GetOctomap::Response& res);
@@ -101,6 +108,7 @@ private:
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
   dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
+  ros::WallTimer hold_timer_;  // publish_rate_hz <= 0: publishes a map caughtUp() held back
   ros::WallTimer clock_check_timer_;  // wall: a sim-time timer stalls when time goes back
   ros::WallTimer diagnostics_timer_;
   BuilderCounters last_reported_;
@@ -111,8 +119,12 @@ private:
   ChangedBoundsTracker changed_bounds_;
   std::uint64_t publications_ = 0;  // octomap_changes' sequence
   ros::Time last_stamp_;
+  ros::Time last_publication_;  // clock time of the last publishMaps()
+  static constexpr double kBehindS = 0.15;  // [s] a cloud older than this on arrival: others may wait
+  static constexpr double kMaxHoldS = 0.5;  // [s] behind or not, publish at least this often
   std::size_t dropped_ = 0, integrated_ = 0;
   bool dirty_ = true;  // map changed since the last publication
+  bool binary_stale_ = false, full_stale_ = false;  // a publication skipped for want of subscribers
 };
 
 }  // namespace builder
