@@ -1,10 +1,14 @@
 """rospy glue shared by the tool nodes: params, file services, locking."""
 import functools
+import os
 import threading
 
 import rospy
+from scd_common.node_help import exit_if_help
 from scd_common.paths import confine_path
 from scd_msgs.srv import FilePathResponse
+
+from .yaml_io import FormatError
 
 
 def param_vec3(name, default):
@@ -55,3 +59,28 @@ def synchronized(method):
 
 def make_lock():
     return threading.RLock()
+
+
+def menu_file_action(node, action, path, what):
+    """Run ``action(path) -> message`` for a menu entry, which has no caller to answer: the message
+    or the FormatError goes to the log."""
+    try:
+        rospy.loginfo("%s: %s", node, action(os.path.expanduser(path)))
+    except FormatError as err:
+        rospy.logerr("%s: %s failed: %s", node, what, err)
+
+
+def run_tool_node(node, summary, config_from_params, make_tool):
+    """A tool node's main: ``--help``, init, the config from params (a bad one ends the node with 1
+    and a logged reason), the tool, spin. Returns the exit code."""
+    exit_if_help("region_definition_tool", node, summary)
+    rospy.init_node(node)
+    try:
+        config = config_from_params()
+    except ValueError as err:  # BoxError and FormatError are ValueErrors
+        rospy.logfatal("%s: bad parameters: %s", node, err)
+        return 1
+    rospy.loginfo("%s: %s", node, config)
+    tool = make_tool(config)  # noqa: F841 - held while rospy's callbacks use it
+    rospy.spin()
+    return 0

@@ -10,7 +10,6 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
-from scd_common.node_help import exit_if_help
 from scd_common.boxes import Box
 from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
@@ -18,7 +17,7 @@ from visualization_msgs.msg import InteractiveMarkerFeedback
 
 
 from . import markers
-from .node_common import file_service, make_lock, param_vec3, synchronized
+from .node_common import file_service, make_lock, menu_file_action, param_vec3, run_tool_node, synchronized
 from .regions import FREE, OCCUPIED, RegionSet, load_regions, save_regions
 from .yaml_io import FormatError
 
@@ -132,10 +131,7 @@ class RegionTool:
             self._commit()
 
     def _menu_file(self, action, what):
-        try:
-            rospy.loginfo("region_tool: %s", action(os.path.expanduser(self.config.file)))
-        except FormatError as err:
-            rospy.logerr("region_tool: %s failed: %s", what, err)
+        menu_file_action("region_tool", action, self.config.file, what)
 
     # --- dragging --------------------------------------------------------------------------
     @synchronized
@@ -231,14 +227,4 @@ class RegionTool:
 
 
 def main():
-    exit_if_help("region_definition_tool", "region_tool", __doc__)
-    rospy.init_node("region_tool")
-    try:
-        config = RegionToolConfig.from_params()
-    except ValueError as err:  # BoxError and FormatError are ValueErrors
-        rospy.logfatal("region_tool: bad parameters: %s", err)
-        return 1
-    rospy.loginfo("region_tool: %s", config)
-    RegionTool(config)
-    rospy.spin()
-    return 0
+    return run_tool_node("region_tool", __doc__, RegionToolConfig.from_params, RegionTool)

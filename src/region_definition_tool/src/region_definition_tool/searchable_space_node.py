@@ -6,7 +6,6 @@ from typing import List
 from interactive_markers.interactive_marker_server import InteractiveMarkerServer
 from interactive_markers.menu_handler import MenuHandler
 import rospy
-from scd_common.node_help import exit_if_help
 from scd_common.boxes import Box, BoxError
 from scd_common.paths import default_file_dir
 from scd_msgs.srv import FilePath
@@ -14,7 +13,7 @@ from visualization_msgs.msg import InteractiveMarkerFeedback, MarkerArray
 
 
 from . import markers
-from .node_common import file_service, make_lock, param_vec3, synchronized
+from .node_common import file_service, make_lock, menu_file_action, param_vec3, run_tool_node, synchronized
 from .searchable_space import SearchableSpace, load_searchable_space, save_searchable_space
 from .yaml_io import FormatError
 
@@ -126,27 +125,11 @@ class SearchableSpaceTool:
         ]))
 
     def _on_save_menu(self, _feedback):
-        self._menu_file_action(self.save, "save")
+        menu_file_action("searchable_space_tool", self.save, self.config.file, "save")
 
     def _on_load_menu(self, _feedback):
-        self._menu_file_action(self.load, "load")
-
-    def _menu_file_action(self, action, what):
-        try:
-            rospy.loginfo("searchable_space_tool: %s", action(os.path.expanduser(self.config.file)))
-        except FormatError as err:
-            rospy.logerr("searchable_space_tool: %s failed: %s", what, err)
+        menu_file_action("searchable_space_tool", self.load, self.config.file, "load")
 
 
 def main():
-    exit_if_help("region_definition_tool", "searchable_space_tool", __doc__)
-    rospy.init_node("searchable_space_tool")
-    try:
-        config = SearchableToolConfig.from_params()
-    except ValueError as err:  # BoxError and FormatError are ValueErrors
-        rospy.logfatal("searchable_space_tool: bad parameters: %s", err)
-        return 1
-    rospy.loginfo("searchable_space_tool: %s", config)
-    SearchableSpaceTool(config)
-    rospy.spin()
-    return 0
+    return run_tool_node("searchable_space_tool", __doc__, SearchableToolConfig.from_params, SearchableSpaceTool)
