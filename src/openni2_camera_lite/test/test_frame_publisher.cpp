@@ -102,6 +102,28 @@ protected:
     nh_ = ros::NodeHandle(std::string("/") + test->name());  // topics of one test only
   }
 
+  /// A config whose camera_info_url is a new calibration file (see writeCalibration) under ROS_HOME.
+  DriverConfig configWithCalibration(const std::string& file, int width_px, int height_px, double f_px, double k1)
+  {
+    const std::string path = ros_home_ + "/" + file;
+    writeCalibration(path, "openni2_rgb", width_px, height_px, f_px, k1);
+    DriverConfig config;
+    config.camera_info_url = "file://" + path;
+    return config;
+  }
+
+  /// The file camera_info_manager loads when the URL is empty: $ROS_HOME/camera_info/<camera name>.yaml.
+  void writeDefaultCalibration(double f_px)
+  {
+    mkdir((ros_home_ + "/camera_info").c_str(), 0755);
+    writeCalibration(ros_home_ + "/camera_info/openni2_rgb.yaml", "openni2_rgb", 640, 480, f_px, 0.0);
+  }
+
+  Received registeredDepth(FramePublisher& publisher)
+  {
+    return publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  }
+
   std::string ros_home_;
   ros::NodeHandle nh_;
   const Intrinsics rgb_ = intrinsicsFromFov(640, 480, 62.0 * kDeg, 48.6 * kDeg);
@@ -111,13 +133,9 @@ protected:
 
 TEST_F(FramePublisherTest, CameraInfoUrlCalibratesRgbAndRegisteredDepth)
 {
-  const std::string path = ros_home_ + "/xtion_rgb.yaml";
-  writeCalibration(path, "openni2_rgb", 640, 480, 570.5, 0.05);
-  DriverConfig config;
-  config.camera_info_url = "file://" + path;
-  FramePublisher publisher(nh_, config, rgb_, depth_, true);
+  FramePublisher publisher(nh_, configWithCalibration("xtion_rgb.yaml", 640, 480, 570.5, 0.05), rgb_, depth_, true);
 
-  const Received depth = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  const Received depth = registeredDepth(publisher);
   ASSERT_TRUE(depth.image);
   EXPECT_EQ(depth.image->encoding, sensor_msgs::image_encodings::TYPE_16UC1);
   EXPECT_EQ(depth.image->header.frame_id, "camera_rgb_optical_frame");
@@ -139,7 +157,7 @@ TEST_F(FramePublisherTest, CameraInfoUrlCalibratesRgbAndRegisteredDepth)
 TEST_F(FramePublisherTest, NoCalibrationFallsBackToTheDeviceIntrinsics)
 {
   FramePublisher publisher(nh_, DriverConfig(), rgb_, depth_, true);
-  const Received got = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  const Received got = registeredDepth(publisher);
   ASSERT_TRUE(got.info);
   EXPECT_DOUBLE_EQ(got.info->K[0], rgb_.fx);
   EXPECT_DOUBLE_EQ(got.info->K[2], 319.5);
@@ -149,10 +167,9 @@ TEST_F(FramePublisherTest, NoCalibrationFallsBackToTheDeviceIntrinsics)
 
 TEST_F(FramePublisherTest, EmptyUrlTakesCameraInfoManagersDefaultFile)
 {
-  mkdir((ros_home_ + "/camera_info").c_str(), 0755);
-  writeCalibration(ros_home_ + "/camera_info/openni2_rgb.yaml", "openni2_rgb", 640, 480, 575.0, 0.0);
+  writeDefaultCalibration(575.0);
   FramePublisher publisher(nh_, DriverConfig(), rgb_, depth_, true);
-  const Received got = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  const Received got = registeredDepth(publisher);
   ASSERT_TRUE(got.info);
   EXPECT_DOUBLE_EQ(got.info->K[0], 575.0);
 }
@@ -160,14 +177,13 @@ TEST_F(FramePublisherTest, EmptyUrlTakesCameraInfoManagersDefaultFile)
 TEST_F(FramePublisherTest, MissingOrMalformedUrlsFallBackAndTheStreamGoesOn)
 {
   // A default file exists: a URL that fails must not silently pick it instead.
-  mkdir((ros_home_ + "/camera_info").c_str(), 0755);
-  writeCalibration(ros_home_ + "/camera_info/openni2_rgb.yaml", "openni2_rgb", 640, 480, 575.0, 0.0);
+  writeDefaultCalibration(575.0);
   for (const std::string url : { "file://" + ros_home_ + "/does_not_exist.yaml", std::string("ftp://host/x.yaml") })
   {
     DriverConfig config;
     config.camera_info_url = url;
     FramePublisher publisher(nh_, config, rgb_, depth_, true);
-    const Received got = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+    const Received got = registeredDepth(publisher);
     ASSERT_TRUE(got.info) << url;
     EXPECT_DOUBLE_EQ(got.info->K[0], rgb_.fx) << url;
   }
@@ -175,12 +191,8 @@ TEST_F(FramePublisherTest, MissingOrMalformedUrlsFallBackAndTheStreamGoesOn)
 
 TEST_F(FramePublisherTest, CalibrationOfAnotherResolutionIsNotUsed)
 {
-  const std::string path = ros_home_ + "/qvga.yaml";
-  writeCalibration(path, "openni2_rgb", 320, 240, 285.0, 0.0);
-  DriverConfig config;
-  config.camera_info_url = "file://" + path;
-  FramePublisher publisher(nh_, config, rgb_, depth_, true);
-  const Received got = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  FramePublisher publisher(nh_, configWithCalibration("qvga.yaml", 320, 240, 285.0, 0.0), rgb_, depth_, true);
+  const Received got = registeredDepth(publisher);
   ASSERT_TRUE(got.info);
   EXPECT_DOUBLE_EQ(got.info->K[0], rgb_.fx);
   EXPECT_EQ(got.info->width, 640u);
@@ -220,7 +232,7 @@ TEST_F(FramePublisherTest, SetCameraInfoServiceChangesTheStreamAndSavesTheFile)
   ASSERT_TRUE(ros::service::waitForService(nh_.resolveName("rgb/set_camera_info"), ros::Duration(10.0)));
   ASSERT_TRUE(ros::service::call(nh_.resolveName("rgb/set_camera_info"), srv));
   EXPECT_TRUE(srv.response.success) << srv.response.status_message;
-  const Received got = publishUntilReceived(nh_, publisher, StreamKind::Depth, "depth_registered/image_raw");
+  const Received got = registeredDepth(publisher);
   ASSERT_TRUE(got.info);
   EXPECT_DOUBLE_EQ(got.info->K[0], 566.0);
   struct stat st;
