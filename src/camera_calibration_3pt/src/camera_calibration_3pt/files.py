@@ -74,6 +74,14 @@ def _write(path, data, header):
         raise FileFormatError(f"{path}: cannot write: {err.strerror}") from None
 
 
+def _points(data, path, of):
+    """The file's non-empty ``points`` list (each entry ``of`` what the message says)."""
+    points = data.get("points")
+    if not isinstance(points, list) or not points:
+        raise FileFormatError(f"{path}: 'points' must be a non-empty list{of}")
+    return points
+
+
 def _pose_dict(pose: Pose):
     return {"translation": [round(float(v), 6) for v in pose.translation],
             "rotation": [round(float(v), 8) for v in pose.rotation]}
@@ -104,9 +112,7 @@ class ToolPoints:
     @classmethod
     def load(cls, path):
         data = _read(path)
-        points = data.get("points")
-        if not isinstance(points, list) or not points:
-            raise FileFormatError(f"{path}: 'points' must be a non-empty list of [x, y, z]")
+        points = _points(data, path, " of [x, y, z]")
         return cls([_vec(p, 3, f"{path}: points[{i}]") for i, p in enumerate(points)],
                    str(data.get("world_frame", "world")), str(data.get("tip_frame", "ee_link")))
 
@@ -131,9 +137,7 @@ class CameraPoints:
     @classmethod
     def load(cls, path):
         data = _read(path)
-        entries = data.get("points")
-        if not isinstance(entries, list) or not entries:
-            raise FileFormatError(f"{path}: 'points' must be a non-empty list")
+        entries = _points(data, path, "")
         result = cls(world_frame=str(data.get("world_frame", "world")), ee_frame=str(data.get("ee_frame", "ee_link")),
                      camera_frame=str(data.get("camera_frame", "camera_link")))
         for i, entry in enumerate(entries):
