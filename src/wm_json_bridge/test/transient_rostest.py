@@ -5,8 +5,8 @@ Each cycle carries a "person" cluster that never changes for PERSON_CYCLES cycle
 (a glimpse at the edge of the view, carved free later), and a "box" cluster whose volume grows
 over its first cycles (each frame sees more of it) and then stays. Cycles are published one at a
 time, each once the previous one's documents are in; with the defaults (report_min_cycles 3,
-report_ungrown_min_cycles 10) the journal must hold exactly one "detected": the box, at its
-third cycle.
+report_ungrown_min_cycles 10, report_growing_min_cycles 2) the journal must hold exactly one
+"detected": the box, at its second cycle (it grew at it).
 """
 
 import json
@@ -86,7 +86,7 @@ class TransientTest(unittest.TestCase):
             self.assertLess(time.time(), deadline, "timed out waiting until " + what)
             rospy.sleep(0.05)
 
-    def test_person_glimpse_gives_nothing_growing_box_one_update_at_its_third_cycle(self):
+    def test_person_glimpse_gives_nothing_growing_box_one_update_at_its_second_cycle(self):
         detected_after = {}
         for k in range(N_CYCLES):
             # Paced by time: a cycle that confirms nothing writes no document to wait on.
@@ -99,7 +99,7 @@ class TransientTest(unittest.TestCase):
         detected = [r for r in read_journal(self.journal).records if r["event"] == "detected"]
         self.assertEqual(len(detected), 1, [r["text"] for r in detected])
         self.assertAlmostEqual(detected[0]["center"][0], 3.0)
-        self.assertEqual([k for k, _ in detected_after.values()], [2])
+        self.assertEqual([k for k, _ in detected_after.values()], [1])
 
 
 if __name__ == "__main__":
