@@ -9,6 +9,7 @@ import time
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
 from scd_common.testing import polling
+from scd_msgs.srv import FilePath
 from visualization_msgs.msg import InteractiveMarkerFeedback, InteractiveMarkerInit, InteractiveMarkerUpdate
 
 CLIENT_ID = "/rviz_under_test/InteractiveMarkers"
@@ -20,6 +21,13 @@ NEW_MARKER_GUARD_S = 1.2
 def wait_for(predicate, timeout_s=10.0, what="condition"):
     """``polling.wait_for`` that also gives up when rospy shuts down."""
     return polling.wait_for(predicate, timeout_s, what, stop=rospy.is_shutdown)
+
+
+def tool_files(ns):
+    """A tool node's ``~file`` param and its ``~load`` and ``~save`` FilePath services, once they are up."""
+    rospy.wait_for_service(ns + "/load")
+    load, save = (rospy.ServiceProxy(ns + op, FilePath) for op in ("/load", "/save"))
+    return rospy.get_param(ns + "/file"), load, save
 
 
 class MarkerDriver:

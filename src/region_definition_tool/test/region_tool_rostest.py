@@ -6,10 +6,9 @@ import unittest
 
 import rospy
 import rostest
-from scd_msgs.srv import FilePath
 import yaml
 
-from marker_driver import MarkerDriver, wait_for
+from marker_driver import MarkerDriver, tool_files, wait_for
 
 NS = "/region_tool"
 
@@ -27,10 +26,7 @@ class RegionToolTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("region_tool_rostest")
         cls.driver = MarkerDriver(NS)
-        cls.file = rospy.get_param(NS + "/file")
-        rospy.wait_for_service(NS + "/load")
-        cls.load = rospy.ServiceProxy(NS + "/load", FilePath)
-        cls.save = rospy.ServiceProxy(NS + "/save", FilePath)
+        cls.file, cls.load, cls.save = tool_files(NS)
 
     def test_1_add_move_scale_state_duplicate_delete_save(self):
         d = self.driver

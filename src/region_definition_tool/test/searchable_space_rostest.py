@@ -6,11 +6,10 @@ import unittest
 
 import rospy
 import rostest
-from scd_msgs.srv import FilePath
 from visualization_msgs.msg import Marker, MarkerArray
 import yaml
 
-from marker_driver import MarkerDriver, wait_for
+from marker_driver import MarkerDriver, tool_files, wait_for
 
 NS = "/searchable_space_tool"
 
@@ -22,10 +21,7 @@ class SearchableSpaceToolTest(unittest.TestCase):
         cls.boxes = []
         rospy.Subscriber(NS + "/box", MarkerArray, cls.boxes.append)
         cls.driver = MarkerDriver(NS)
-        cls.file = rospy.get_param(NS + "/file")
-        rospy.wait_for_service(NS + "/load")
-        cls.load = rospy.ServiceProxy(NS + "/load", FilePath)
-        cls.save = rospy.ServiceProxy(NS + "/save", FilePath)
+        cls.file, cls.load, cls.save = tool_files(NS)
 
     def _cube(self):
         if not self.boxes:
