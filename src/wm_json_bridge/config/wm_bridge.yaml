@@ -15,8 +15,7 @@ attribution_tolerance_m: 0.05     # model boxes grown by this when matching [m] 
 min_overlap_fraction: 0.3         # share of a missing's bounds inside an object to name it (0..1]
 moved_max_distance_m: 1.0         # missing + exceeding farther apart than this are no "moved" pair [m]
 moved_volume_ratio_max: 3.0       # ... nor if their bounds' volumes differ by more than this factor
-merge_exceeding_gap_m: 0.05       # regions mode: exceedings this close are one object [m]; 0 = off
-merge_overlapping_exceeding: true # octree mode: exceedings whose bounds overlap are one object (pieces cut apart by a modelled post)
+merge_exceeding_gap_m: 0.05       # exceedings this close (or overlapping) are one object [m]: regions mode, one box over two free regions; octree mode, a box's pieces cut apart by a post's tolerance ring; 0 = off
 
 # --- deduplication across detection cycles ------------------------------------------------------------
 dedup_distance_m: 0.15            # same inconsistency if centres within this [m] ...

@@ -191,10 +191,10 @@ def test_regions_mode_merges_one_object_split_across_free_regions(tmp_path, exam
     assert merged["attribution"]["rack_id"] == "rack_r1"
 
 
-def test_octree_mode_does_not_merge_exceedings_apart(tmp_path, example_path):
+def test_octree_mode_does_not_merge_exceedings_farther_than_the_gap(tmp_path, example_path):
     b = make(tmp_path, example_path)
     left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08))
-    right = det(EXCEEDING, (0.79, -0.3, 0.45), (0.05, 0.1, 0.08))
+    right = det(EXCEEDING, (0.83, -0.3, 0.45), (0.05, 0.1, 0.08))  # 0.08 m apart > 0.05
     docs, _ = b.process(Cycle(1.0, "world", [left, right], mode="octree"))
     assert len(docs) == 2
 
@@ -207,15 +207,17 @@ def test_octree_mode_merges_overlapping_exceedings(tmp_path, example_path):
     assert len(docs) == 1
     assert docs[0]["volume_m3"] == pytest.approx(main.volume_m3 + piece.volume_m3)
     assert docs[0]["bounds"]["max"][0] == pytest.approx(0.85)
-    off = make(tmp_path / "off", example_path, merge_overlapping_exceeding=False)
+    off = make(tmp_path / "off", example_path, merge_exceeding_gap_m=0.0)
     assert len(off.process(Cycle(1.0, "world", [main, piece], mode="octree"))[0]) == 2
 
 
-def test_octree_mode_does_not_merge_bounds_that_only_touch(tmp_path, example_path):
-    left = det(EXCEEDING, (0.65, -0.3, 0.45), (0.05, 0.1, 0.08))
-    right = det(EXCEEDING, (0.75, -0.3, 0.45), (0.05, 0.1, 0.08))
-    docs, _ = make(tmp_path, example_path).process(Cycle(1.0, "world", [left, right], mode="octree"))
-    assert len(docs) == 2
+def test_octree_mode_merges_pieces_a_voxel_apart(tmp_path, example_path):
+    """The fleet rostest's box_new: the main cluster x 2.04-2.36 m and a corner piece x 2.38-2.50 m."""
+    main = det(EXCEEDING, (2.2, -0.32, 0.48), (0.16, 0.22, 0.08))
+    corner = det(EXCEEDING, (2.44, -0.15, 0.54), (0.06, 0.03, 0.02))
+    docs, _ = make(tmp_path, example_path).process(Cycle(1.0, "world", [main, corner], mode="octree"))
+    assert len(docs) == 1
+    assert docs[0]["bounds"]["max"][0] == pytest.approx(2.5)
 
 
 def test_pieces_of_one_missing_box_give_one_update(tmp_path, example_path):

@@ -23,9 +23,6 @@ DOC_INCONSISTENCY = "inconsistency"
 DOC_MODEL_VERSION = "model_version"
 
 
-_OVERLAP_M = 1e-6  # [m] bounds must overlap by more than rounding to be one object
-
-
 class Bridge:
     """Owns the journal, the tracker and the current World Model.
 
@@ -147,10 +144,8 @@ class Bridge:
                 warnings.append("dropped an inconsistency: %s" % "; ".join(problems))
             else:
                 dets.append(det)
-        if cycle.mode == "regions" and self.config.merge_exceeding_gap_m > 0:
+        if self.config.merge_exceeding_gap_m > 0:
             dets = merge_touching(dets, self.config.merge_exceeding_gap_m)
-        elif cycle.mode != "regions" and self.config.merge_overlapping_exceeding:
-            dets = merge_touching(dets, -_OVERLAP_M)  # a negative gap: overlapping, not touching
         # A missing cluster over boxes taken away together names each of them (then the pieces
         # of one object seen past a post are merged back); an exceeding cluster over several
         # free regions stays one record.

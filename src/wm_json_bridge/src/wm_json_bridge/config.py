@@ -36,14 +36,12 @@ class BridgeConfig:
     #: ... nor when their bounds' volumes differ by more than this factor (bounds, not cell
     #: volume: an octree only holds a box's visible surfaces, a region holds the whole box).
     moved_volume_ratio_max: float = 3.0
-    #: Regions mode: exceedings whose bounds are this close on every axis are one object (the
-    #: detector reports each free region's cells apart; adjacent free regions are 2 x the region
-    #: margin apart) [m]; 0 disables.
+    #: Exceedings whose bounds are this close on every axis (or overlap) are one object [m];
+    #: 0 disables. Regions mode: the detector reports each free region's cells apart, and adjacent
+    #: free regions are 2 x the region margin apart. Octree mode: a box seen piecewise arrives as
+    #: clusters cut apart by cells the comparison leaves out (the tolerance ring around a rack post
+    #: in front of it, a band not seen yet): overlapping bounds, or a voxel or two apart.
     merge_exceeding_gap_m: float = 0.05
-    #: Octree mode: exceedings whose bounds overlap are one object. The detector's clusters are
-    #: connected components, so overlapping bounds mean pieces of one volume cut apart by the cells
-    #: the comparison leaves out (the tolerance ring around a modelled post in front of a box).
-    merge_overlapping_exceeding: bool = True
     #: An inconsistency in this cycle is the same as one of the previous cycle (not re-reported)
     #: when the kind and region agree and the centres are within this distance [m] ...
     dedup_distance_m: float = 0.15
