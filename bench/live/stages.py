@@ -141,7 +141,8 @@ def main():
         "## Where the added object's latency goes (%s, first view frame %d)" % (a.object, first),
         "",
         "Written by `bench/live/stages.py`. Per frame: pixels on the object (noise-free ray cast); occupied"
-        " leaves (p >= %.1f) of the builder's map inside its box (shrunk by half a leaf); the detect CLI on (model, that map):"
+        " leaves (p >= %.1f) of the builder's map inside its box (shrunk by half a leaf); the detect CLI"
+        " on (model, that map):"
         " the biggest exceeding cluster over the box with the size filter off, then with the live"
         " filter (min_cells 10, min_extent 0.05 m, min_width 0.04 m; not the node's model-evidence test):"
         " cells and its two largest sides"
