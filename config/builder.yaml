@@ -39,7 +39,8 @@ max_pose_jump_m: 0.5          # [m] a cloud whose sensor moved more than this si
 carve_stop_before_endpoint_m: 0.04
 
 # --- output ----------------------------------------------------------------------------------------
-publish_rate_hz: 1.0          # [Hz] octomap_binary / octomap_full (latched) rate; <= 0: after every cloud
+publish_rate_hz: 1.0          # [Hz] octomap_binary / octomap_full (latched) rate; <= 0: after every cloud once caught up
+                              #     (while clouds wait: at least every 0.5 s); each only while subscribed
 save_path: octree.ot          # file for ~save and save_on_shutdown; .ot = full, .bt = binary
 save_dir: ""                  # ~save writes only inside this directory; "" = the directory of save_path at start
 save_on_shutdown: false       # write save_path when the node exits (Ctrl-C / end of launch)
