@@ -6,3 +6,7 @@ tolerance_m: 0.0
 # The camera's position in the fixed frame [m]: a change then needs the recording that calls the
 # space free to have had a line of sight to it (free space behind an object is only grazed).
 # viewpoints_m: [[0.0, 0.0, 0.0]]
+# One fixed camera's model may be a single view: each free leaf then holds one miss (p 0.40), never
+# "firmly" free, and the firm-free test (detector.yaml) would drop every exceeding cluster. Space
+# the camera only grazed is what the line-of-sight test (viewpoints_m) handles for a fixed camera.
+exceeding_firm_free_min_fraction: 0.0

@@ -43,6 +43,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/detector_cells_cloud.test DEPENDENCIES detector_node)
   add_rostest(test/detector_silence.test DEPENDENCIES detector_node)
   add_rostest(test/detector_head_on.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_fixed_camera.test DEPENDENCIES detector_node)
   add_rostest(test/detector_incremental.test DEPENDENCIES detector_node octree_builder_node)
   # Launches the documented examples (launch/, READMEs); needs scenario_sim and the builder.
   add_rostest(test/launch_examples.test DEPENDENCIES detector_node octree_builder_node)

@@ -14,8 +14,9 @@ import octree_files  # noqa: E402
 ROOM = ((0.0, 0.0, 0.0), (1.6, 1.0, 1.0))
 
 
-def octomap_msg(boxes, res=0.05, frame="world", binary=True, stamp_s=1.0):
-    """A real octree message: free room, the given boxes occupied, built by the pure-Python encoder."""
+def octomap_msg(boxes, res=0.05, frame="world", binary=True, stamp_s=1.0, log_odds=None):
+    """A real octree message: free room, the given boxes occupied, built by the pure-Python encoder.
+    log_odds: (occupied, free) leaf values of a full (binary=False) tree; None = the clamped ones."""
     voxels = octree_files.voxels_in_box(res, ROOM[0], ROOM[1], False, {})
     for lo, hi in boxes:
         octree_files.voxels_in_box(res, lo, hi, True, voxels)
@@ -25,7 +26,7 @@ def octomap_msg(boxes, res=0.05, frame="world", binary=True, stamp_s=1.0):
     msg.binary = binary
     msg.id = "OcTree"
     msg.resolution = res
-    msg.data = array.array("b", octree_files.tree_body(voxels, binary)).tolist()
+    msg.data = array.array("b", octree_files.tree_body(voxels, binary, *(log_odds or ()))).tolist()
     return msg
 
 

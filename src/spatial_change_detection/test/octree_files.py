@@ -53,10 +53,10 @@ def _binary_node(node, out):
             _binary_node(node[pos], out)
 
 
-def _full_node(node, out):
-    """Returns the node's value (max of its children, as liboctomap keeps inner nodes)."""
+def _full_node(node, out, log_odds):
+    """Writes the node; its value is the max of its children's, as liboctomap keeps inner nodes."""
     if not isinstance(node, dict):
-        out += struct.pack("<fB", OCCUPIED_LOG_ODDS if node else FREE_LOG_ODDS, 0)
+        out += struct.pack("<fB", log_odds[node], 0)
         return
     start = len(out)
     out += b"\0" * 5  # value and child bits, filled in below
@@ -65,21 +65,25 @@ def _full_node(node, out):
         if pos in node:
             bits |= 1 << pos
             child = node[pos]
-            values.append(_full_value(child))
-            _full_node(child, out)
+            values.append(_full_value(child, log_odds))
+            _full_node(child, out, log_odds)
     out[start:start + 5] = struct.pack("<fB", max(values), bits)
 
 
-def _full_value(node):
+def _full_value(node, log_odds):
     if not isinstance(node, dict):
-        return OCCUPIED_LOG_ODDS if node else FREE_LOG_ODDS
-    return max(_full_value(child) for child in node.values())
+        return log_odds[node]
+    return max(_full_value(child, log_odds) for child in node.values())
 
 
-def tree_body(voxels, binary):
-    """The serialised tree without file header (an Octomap message's data): binary or full."""
+def tree_body(voxels, binary, occupied_log_odds=OCCUPIED_LOG_ODDS, free_log_odds=FREE_LOG_ODDS):
+    """The serialised tree without file header (an Octomap message's data): binary or full.
+    The full format carries the leaves' log-odds (the binary one only free / occupied)."""
     body = bytearray()
-    (_binary_node if binary else _full_node)(_build(voxels), body)
+    if binary:
+        _binary_node(_build(voxels), body)
+    else:
+        _full_node(_build(voxels), body, {True: occupied_log_odds, False: free_log_odds})
     return bytes(body)
 
 
