@@ -65,6 +65,7 @@ add_library(scd_builder
   src/builder/morton_update.cpp
   src/builder/organised_cloud.cpp
   src/builder/packed_cloud.cpp
+  src/builder/parallel_update.cpp
   src/builder/projective_pass.cpp
   src/builder/searchable_space.cpp
   src/builder/yaml_param_source.cpp
@@ -150,6 +151,7 @@ if(CATKIN_ENABLE_TESTING)
     test/builder/test_morton_update.cpp
     test/builder/test_organised_cloud.cpp
     test/builder/test_packed_cloud.cpp
+    test/builder/test_parallel_update.cpp
     test/builder/test_pose_jump_gate.cpp
     test/builder/test_projective_integration.cpp
   )

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,9 +12,12 @@
 
 #include "morton_drain.h"
 #include "morton_update.h"
+#include "parallel_update.h"
 #include "point_key.h"
 #include "projective_pass.h"
 #include "ray_caster.h"
+#include "stage_clock.h"
+#include "thread_team.h"
 #include "voxel_marks.h"
 
 namespace spatial_change_detection
@@ -29,6 +31,8 @@ namespace
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
 // Rays a casting thread takes at a time: a few image rows at 640 px.
 constexpr std::size_t kRaysPerChunk = 2048;
+// Points a thread turns into keys at a time: 32 image rows at 640 px.
+constexpr std::size_t kPointsPerKeyChunk = 20480;
 
 bool finite(const octomap::point3d& p)
 {
@@ -71,6 +75,7 @@ struct UninitialisedAllocator : std::allocator<T>
   }
 };
 using IndexList = std::vector<std::int64_t, UninitialisedAllocator<std::int64_t>>;
+using KeyList = std::vector<octomap::OcTreeKey, UninitialisedAllocator<octomap::OcTreeKey>>;
 
 /**
  * One thread's list, alone on its cache line(s): threads push to their lists at the same time, and
@@ -90,8 +95,16 @@ struct ScanBuffers
     octomap::point3d end;
     octomap::OcTreeKey key_end;
   };
-  std::vector<octomap::OcTreeKey> near_keys;  // endpoint voxels inside the range cube
-  std::vector<octomap::OcTreeKey> far_keys;   // endpoint voxels outside it (surely beyond max_range)
+  /** The keys of a run of points (consecutive repeats dropped), made on any thread. */
+  struct KeyChunk
+  {
+    KeyList near;                          // endpoint voxels inside the range cube
+    std::vector<octomap::OcTreeKey> far;   // endpoint voxels outside it (surely beyond max_range)
+    octomap::OcTreeKey lo, hi;             // over the near keys and the far keys' cut ends
+    std::size_t skipped;                   // points without a key
+  };
+  std::vector<KeyChunk> key_chunks;  // in point order; the first num_key_chunks are this scan's
+  std::size_t num_key_chunks = 0;
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
   std::vector<std::int64_t> touched;             // endpoint marks set while deduplicating
@@ -101,11 +114,11 @@ struct ScanBuffers
   // Sorting on the helper threads: their scratch and histograms, kept between scans like the rest.
   std::vector<PerThread<std::vector<std::uint64_t>>> thread_scratch;
   std::vector<PerThread<std::vector<std::size_t>>> thread_counts;
+  DrainPieces drain;  // the grid's read-out on several threads
 
   void clear()
   {
-    near_keys.clear();
-    far_keys.clear();
+    num_key_chunks = 0;
     rays.clear();
     occupied.clear();
     touched.clear();
@@ -114,15 +127,6 @@ struct ScanBuffers
 
 namespace
 {
-/** Points turned into keys. */
-struct KeyPass
-{
-  std::vector<octomap::OcTreeKey>& near;
-  std::vector<octomap::OcTreeKey>& far;
-  octomap::OcTreeKey lo, hi;
-  std::size_t skipped;
-};
-
 /** The per-scan work, on either mark store (dense grid or hash map). */
 struct Scan
 {
@@ -148,14 +152,20 @@ struct Scan
 
   /**
    * Keys of points[first, last) into pass->near (within reach voxels of the origin on every axis)
-   * or pass->far, growing pass->lo/hi over the near keys and the far keys' cut ends.
+   * or pass->far, growing pass->lo/hi (starting at the origin's key) over the near keys and the far
+   * keys' cut ends. A near key equal to the one before is dropped: dedupe would drop it anyway,
+   * and neighbouring pixels of a row mostly share a voxel. Dropped without a branch: whether a
+   * pixel starts a new voxel follows no pattern a predictor learns.
    */
   void keysOf(const octomap::Pointcloud& points, std::size_t first, std::size_t last, double factor, long reach,
-              KeyPass* pass) const
+              ScanBuffers::KeyChunk* pass) const
   {
-    pass->near.clear();
     pass->far.clear();
-    pass->near.reserve(last - first);
+    pass->near.resize(last - first);
+    octomap::OcTreeKey* out = pass->near.data();
+    pass->lo = pass->hi = key_origin;
+    pass->skipped = 0;
+    std::uint64_t previous = ~std::uint64_t(0);  // no key packs to this
     for (std::size_t j = first; j < last; ++j)
     {
       octomap::OcTreeKey k;
@@ -169,7 +179,10 @@ struct Scan
         near = near && std::labs(long(k[i]) - long(key_origin[i])) <= reach;
       if (near)
       {
-        pass->near.push_back(k);
+        const std::uint64_t packed = packKey(k);
+        *out = k;
+        out += packed != previous;
+        previous = packed;
         grow(&pass->lo, &pass->hi, k);
       }
       else
@@ -179,6 +192,7 @@ struct Scan
         grow(&pass->lo, &pass->hi, cutRay(tree.keyToCoord(k)).key_end);
       }
     }
+    pass->near.resize(std::size_t(out - pass->near.data()));
   }
 
   /** The ray to an in-range endpoint voxel's centre, shortened by carve_stop. @return false: nothing to carve. */
@@ -198,11 +212,53 @@ struct Scan
     return true;
   }
 
+  /**
+   * Keys of points on num_threads threads, in chunks of kPointsPerKeyChunk taken as they go, into
+   * buf.key_chunks; *lo, *hi: the keys' box (see keysOf); *skipped: the points without a key.
+   */
+  void keysOfAll(const octomap::Pointcloud& points, double factor, long reach, int num_threads,
+                 octomap::OcTreeKey* lo, octomap::OcTreeKey* hi, std::size_t* skipped) const
+  {
+    const std::size_t n = points.size();
+    buf.num_key_chunks = (n + kPointsPerKeyChunk - 1) / kPointsPerKeyChunk;
+    if (buf.key_chunks.size() < buf.num_key_chunks)
+      buf.key_chunks.resize(buf.num_key_chunks);
+    forEachOnThreads(num_threads, buf.num_key_chunks, [&](int, std::size_t c) {
+      keysOf(points, c * kPointsPerKeyChunk, std::min(n, (c + 1) * kPointsPerKeyChunk), factor, reach,
+             &buf.key_chunks[c]);
+    });
+    *lo = *hi = key_origin;
+    *skipped = 0;
+    for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
+    {
+      const ScanBuffers::KeyChunk& chunk = buf.key_chunks[c];
+      grow(lo, hi, chunk.lo);
+      grow(lo, hi, chunk.hi);
+      *skipped += chunk.skipped;
+    }
+  }
+
   /** Deduplicates endpoints and cut rays; marks occupied voxels. Single-threaded. */
   template <class Marks>
   void dedupe(Marks& marks)
   {
-    for (const octomap::OcTreeKey& k : buf.near_keys)
+    for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
+      dedupeNear(marks, buf.key_chunks[c].near);
+    // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
+    std::unordered_set<std::uint64_t> far_seen;
+    for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
+      for (const octomap::OcTreeKey& k : buf.key_chunks[c].far)
+        if (far_seen.insert(packKey(k)).second)
+        {
+          buf.rays.push_back(cutRay(tree.keyToCoord(k)));
+          ++endpoint_voxels;
+        }
+  }
+
+  template <class Marks>
+  void dedupeNear(Marks& marks, const KeyList& keys)
+  {
+    for (const octomap::OcTreeKey& k : keys)
     {
       const auto i = marks.index(k);
       if (marks.setBits(i, kMarkEndpointSeen) & kMarkEndpointSeen)
@@ -225,14 +281,6 @@ struct Scan
       else
         buf.rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
     }
-    // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
-    std::unordered_set<std::uint64_t> far_seen;
-    for (const octomap::OcTreeKey& k : buf.far_keys)
-      if (far_seen.insert(packKey(k)).second)
-      {
-        buf.rays.push_back(cutRay(tree.keyToCoord(k)));
-        ++endpoint_voxels;
-      }
   }
 
   /**
@@ -405,48 +453,48 @@ void collectCodes(Scan& scan, Marks& marks, bool parallel, IntegrationStats* sta
   stats->free_updates = buf.codes.size() - buf.occupied.size();
 }
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point* t)
-{
-  const Clock::time_point now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
-  *t = now;
-  return ms;
-}
-
 template <class Marks>
-void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Clock::time_point* t)
+void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, StageClock* t)
 {
   scan.dedupe(marks);
   stats->unique_endpoints = scan.endpoint_voxels;
-  stats->prepare_ms += msSince(t);
+  double prepare_ms, prepare_cpu_ms;
+  t->lap(&prepare_ms, &prepare_cpu_ms);
+  stats->prepare_ms += prepare_ms;
+  stats->prepare_cpu_ms += prepare_cpu_ms;
   castAll(scan, marks, threads);
-  stats->cast_ms = msSince(t);
+  t->lap(&stats->cast_ms, &stats->cast_cpu_ms);
   // Clearing marks from several threads is safe: every thread only writes zeros (relaxed stores).
   collectCodes(scan, marks, threads > 1, stats);
-  stats->sort_ms = msSince(t);
+  t->lap(&stats->sort_ms, &stats->sort_cpu_ms);
 }
 
 /** The grid holds every marked voxel: read them out in order instead of sorting cast lists. */
-void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* stats, Clock::time_point* t)
+void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* stats, StageClock* t)
 {
   scan.dedupe(marks);
   stats->unique_endpoints = scan.endpoint_voxels;
-  stats->prepare_ms += msSince(t);
+  double prepare_ms, prepare_cpu_ms;
+  t->lap(&prepare_ms, &prepare_cpu_ms);
+  stats->prepare_ms += prepare_ms;
+  stats->prepare_cpu_ms += prepare_cpu_ms;
   castAll(scan, marks, threads);
-  stats->cast_ms = msSince(t);
+  t->lap(&stats->cast_ms, &stats->cast_cpu_ms);
   ScanBuffers& buf = scan.buf;
   buf.codes.clear();
-  drainMorton(marks, scan.crop_enabled ? &scan.crop : nullptr, &buf.codes);
+  drainMorton(marks, scan.crop_enabled ? &scan.crop : nullptr, threads, &buf.drain, &buf.codes);
   stats->occupied_updates = buf.occupied.size();
   stats->free_updates = buf.codes.size() - buf.occupied.size();
-  stats->sort_ms = msSince(t);
+  t->lap(&stats->sort_ms, &stats->sort_cpu_ms);
 }
 }  // namespace
 
 FastIntegrator::FastIntegrator(const IntegratorConfig& config)
-  : config_(config), grid_(new VoxelMarkGrid), buffers_(new ScanBuffers), projective_(new ProjectivePass)
+  : config_(config)
+  , grid_(new VoxelMarkGrid)
+  , buffers_(new ScanBuffers)
+  , projective_(new ProjectivePass)
+  , update_(new ParallelUpdate)
 {
   config_.validate();
 }
@@ -497,19 +545,17 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   scan.crop = KeyBox::fromKeys(tree, crop_lo, crop_hi);
 
   IntegrationStats stats;
-  Clock::time_point t = Clock::now();
+  StageClock t;
   stats.input_points = points_world.size();
   // Voxels farther than this from the origin (Chebyshev, in voxels) are surely beyond max_range.
   const long reach = scan.max_range < 0. ? 1L << 17 : long(std::ceil(scan.max_range / tree.getResolution())) + 2;
   const double factor = 1. / tree.getResolution();
-  KeyPass pass{ scan.buf.near_keys, scan.buf.far_keys, scan.key_origin, scan.key_origin, 0 };
-  // One thread: a second one for half the points saved ~1.5 ms on an idle machine but, when it
-  // waited for a core on a busy one, cost up to 10 ms.
-  scan.keysOf(points_world, 0, points_world.size(), factor, reach, &pass);
-  stats.skipped_points = pass.skipped;
-  octomap::OcTreeKey lo = pass.lo, hi = pass.hi;
+  // Chunks taken as the threads go: a static half each made the frame wait up to 10 ms for a
+  // thread that waited for a core on a busy machine.
+  octomap::OcTreeKey lo, hi;
+  scan.keysOfAll(points_world, factor, reach, config_.num_threads, &lo, &hi, &stats.skipped_points);
 
-  stats.prepare_ms = msSince(&t);
+  t.lap(&stats.prepare_ms, &stats.prepare_cpu_ms);
   for (unsigned i = 0; i < 3; ++i)
   {
     // One voxel of margin: traversals may overshoot their end voxel by one at floating-point ties.
@@ -523,8 +569,8 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     VoxelMarkMap map;  // not thread-safe: one thread
     runScan(scan, map, 1, &stats, &t);
   }
-  applySortedUpdates(tree, buffers_->codes, changes);
-  stats.update_ms = msSince(&t);
+  update_->apply(tree, buffers_->codes, config_.num_threads, changes);
+  t.lap(&stats.update_ms, &stats.update_cpu_ms);
   return stats;
 }
 

@@ -1,6 +1,5 @@
 // FastIntegrator::integrate(DepthFrame): depth frames, ray cast or projective (IntegrationScheme).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -8,9 +7,11 @@
 #include <vector>
 
 #include "morton_update.h"
+#include "parallel_update.h"
 #include "point_key.h"
 #include "projective_pass.h"
 #include "ray_caster.h"
+#include "stage_clock.h"
 #include "scd_core/builder/fast_integrator.h"
 
 namespace spatial_change_detection
@@ -19,16 +20,6 @@ namespace builder
 {
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point* t)
-{
-  const Clock::time_point now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - *t).count();
-  *t = now;
-  return ms;
-}
-
 /** Calls visit(world point) for each pixel with a return, with depthMToPoints' arithmetic. */
 template <class Visit>
 void forEachPoint(const DepthFrame& f, Visit visit)
@@ -105,13 +96,15 @@ IntegrationStats FastIntegrator::integrate(const DepthFrame& frame, octomap::OcT
                                            std::vector<CellChange>* changes)
 {
   frame.validate();
-  Clock::time_point t = Clock::now();
+  StageClock t;
   if (config_.scheme == IntegrationScheme::kRayCast)
   {
     framePoints(frame, &frame_points_);
-    const double convert_ms = msSince(&t);
+    double convert_ms, convert_cpu_ms;
+    t.lap(&convert_ms, &convert_cpu_ms);
     IntegrationStats s = integrate(frame_points_, frame.origin, tree, changes);
     s.prepare_ms += convert_ms;
+    s.prepare_cpu_ms += convert_cpu_ms;
     return s;
   }
   if (changes)
@@ -158,7 +151,7 @@ IntegrationStats FastIntegrator::integrate(const DepthFrame& frame, octomap::OcT
   sortCodes(&occupied_codes_, &frame_codes_);
   occupied_codes_.erase(std::unique(occupied_codes_.begin(), occupied_codes_.end()), occupied_codes_.end());
   stats.unique_endpoints = occupied_codes_.size();
-  stats.prepare_ms = msSince(&t);
+  t.lap(&stats.prepare_ms, &stats.prepare_cpu_ms);
 
   free_codes_.clear();
   const ProjectiveLimits limits{ lo, hi, config_.crop ? &crop : nullptr, max_range,
@@ -172,13 +165,13 @@ IntegrationStats FastIntegrator::integrate(const DepthFrame& frame, octomap::OcT
     if (at == free_codes_.end() || *at != c)
       free_codes_.insert(at, c);
   }
-  stats.cast_ms = msSince(&t);
+  t.lap(&stats.cast_ms, &stats.cast_cpu_ms);
   mergeCodes(free_codes_, occupied_codes_, &frame_codes_);
   stats.occupied_updates = occupied_codes_.size();
   stats.free_updates = frame_codes_.size() - occupied_codes_.size();
-  stats.sort_ms = msSince(&t);
-  applySortedUpdates(tree, frame_codes_, changes);
-  stats.update_ms = msSince(&t);
+  t.lap(&stats.sort_ms, &stats.sort_cpu_ms);
+  update_->apply(tree, frame_codes_, config_.num_threads, changes);
+  t.lap(&stats.update_ms, &stats.update_cpu_ms);
   return stats;
 }
 

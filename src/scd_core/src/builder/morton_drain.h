@@ -6,13 +6,16 @@
 #ifndef SCD_CORE_BUILDER_MORTON_DRAIN_H
 #define SCD_CORE_BUILDER_MORTON_DRAIN_H
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
 #include "morton_update.h"
 #include "ray_caster.h"
+#include "thread_team.h"
 #include "voxel_marks.h"
 
 namespace spatial_change_detection
@@ -72,13 +75,23 @@ public:
   /** Visits the bricks of the node at brick coordinates corner, edge 2^level bricks, in Morton order. */
   void node(const unsigned corner[3], unsigned level)
   {
+    forEachNode(corner, level, 0, [this](const unsigned* c) { brick(c); });
+  }
+
+  /**
+   * Calls visit(corner) for each node of edge 2^at_level bricks inside the node at corner (edge
+   * 2^level bricks) that overlaps the grid, in Morton order.
+   */
+  template <class Visit>
+  void forEachNode(const unsigned corner[3], unsigned level, unsigned at_level, const Visit& visit) const
+  {
     const unsigned size = 1u << level;
     for (unsigned a = 0; a < 3; ++a)
       if (corner[a] > hi_[a] || corner[a] + size - 1 < lo_[a])
         return;
-    if (level == 0)
+    if (level == at_level)
     {
-      brick(corner);
+      visit(corner);
       return;
     }
     const unsigned half = size >> 1;
@@ -86,7 +99,7 @@ public:
     {
       const unsigned child[3] = { corner[0] + (c & 1u) * half, corner[1] + ((c >> 1) & 1u) * half,
                                   corner[2] + ((c >> 2) & 1u) * half };
-      node(child, level - 1);
+      forEachNode(child, level - 1, at_level, visit);
     }
   }
 
@@ -174,6 +187,51 @@ inline void drainMorton(VoxelMarkGrid& grid, const KeyBox* crop, std::vector<std
   drain_detail::Drain drain(grid, crop, codes);
   const unsigned root[3] = { 0, 0, 0 };
   drain.node(root, drain_detail::kKeyBits - drain_detail::kBrickBits);
+}
+
+/** Lists drainMorton's work in pieces for several threads; kept between scans. */
+struct DrainPieces
+{
+  std::vector<std::array<unsigned, 3>> corners;         // nodes of 2^kLevel bricks, Morton order
+  std::vector<std::vector<std::uint64_t>> codes;        // per node
+  std::vector<std::size_t> offsets;                     // of each node's codes in the result
+  static constexpr unsigned kLevel = 2;                 // 4^3 bricks, 32^3 voxels a node
+};
+
+/**
+ * drainMorton on `threads` threads: the grid's nodes of 32^3 voxels (disjoint blocks of cells, in
+ * Morton order) are read out as threads take them, each into its own list, and the lists are then
+ * copied into *codes in order, also on the threads. The same result as drainMorton.
+ */
+inline void drainMorton(VoxelMarkGrid& grid, const KeyBox* crop, int threads, DrainPieces* pieces,
+                        std::vector<std::uint64_t>* codes)
+{
+  if (threads <= 1)
+  {
+    drainMorton(grid, crop, codes);
+    return;
+  }
+  const unsigned root[3] = { 0, 0, 0 };
+  pieces->corners.clear();
+  drain_detail::Drain(grid, crop, codes)
+      .forEachNode(root, drain_detail::kKeyBits - drain_detail::kBrickBits, DrainPieces::kLevel,
+                   [pieces](const unsigned* c) { pieces->corners.push_back({ c[0], c[1], c[2] }); });
+  const std::size_t n = pieces->corners.size();
+  if (pieces->codes.size() < n)
+    pieces->codes.resize(n);
+  forEachOnThreads(threads, n, [&](int, std::size_t i) {
+    std::vector<std::uint64_t>* piece = &pieces->codes[i];
+    piece->clear();
+    drain_detail::Drain(grid, crop, piece).node(pieces->corners[i].data(), DrainPieces::kLevel);
+  });
+  pieces->offsets.resize(n + 1);
+  pieces->offsets[0] = codes->size();
+  for (std::size_t i = 0; i < n; ++i)
+    pieces->offsets[i + 1] = pieces->offsets[i] + pieces->codes[i].size();
+  codes->resize(pieces->offsets[n]);
+  forEachOnThreads(threads, n, [&](int, std::size_t i) {
+    std::copy(pieces->codes[i].begin(), pieces->codes[i].end(), codes->begin() + std::ptrdiff_t(pieces->offsets[i]));
+  });
 }
 
 }  // namespace builder

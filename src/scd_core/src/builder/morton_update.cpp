@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "batch_descent.h"
+
 namespace spatial_change_detection
 {
 namespace builder
@@ -20,102 +22,11 @@ constexpr std::array<std::uint32_t, 256> makeSpreadTable()
   return t;
 }
 
-constexpr unsigned kTreeDepth = 16;
+using descent_detail::kTreeDepth;
 }  // namespace
 
 // Constant-initialised (no static initialisation order to worry about).
 constexpr std::array<std::uint32_t, 256> kMortonSpread = makeSpreadTable();
-
-namespace
-{
-class BatchDescent
-{
-public:
-  BatchDescent(octomap::OcTree& tree, std::vector<CellChange>* changes)
-    : tree_(tree)
-    , changes_(changes)
-    , hit_(tree.getProbHitLog())
-    , miss_(tree.getProbMissLog())
-    , clamp_min_(tree.getClampingThresMinLog())
-    , clamp_max_(tree.getClampingThresMaxLog())
-    , occupied_(tree.getOccupancyThresLog())
-  {
-  }
-
-  /** @return true if the subtree changed (false: every update was a no-op at a clamping bound). */
-  bool run(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b, const std::uint64_t* e)
-  {
-    if (depth == kTreeDepth)
-    {
-      const bool hit = (*b & 1) != 0;
-      if (!created && isSaturated(node->getLogOdds(), b, e))
-        return false;  // updateNode's early abort: a leaf at the bound in the update's direction
-      const bool was_occupied = node->getLogOdds() >= occupied_;
-      tree_.updateNodeLogOdds(node, hit ? hit_ : miss_);
-      if (changes_)
-      {
-        const bool is_occupied = node->getLogOdds() >= occupied_;
-        if (created || was_occupied != is_occupied)
-          changes_->push_back({ keyOfCode(*b), is_occupied });
-      }
-      return true;
-    }
-    if (!tree_.nodeHasChildren(node) && !created && isSaturated(node->getLogOdds(), b, e))
-      return false;  // a pruned leaf that these updates cannot change (updateNode's early abort)
-    const unsigned shift = 3 * (kTreeDepth - 1 - depth) + 1;
-    bool changed = false;
-    for (const std::uint64_t* p = b; p != e;)
-    {
-      const unsigned child = unsigned(*p >> shift) & 7u;
-      const auto in_child = [shift, child](std::uint64_t c) { return (unsigned(c >> shift) & 7u) == child; };
-      // Near the root a node holds most of the scan's codes: finding where a child's codes end by
-      // bisection instead of a scan saves a pass over all codes per tree level.
-      const std::uint64_t* q = p + 1;
-      if (e - p > 32)
-        q = std::partition_point(q, e, in_child);
-      else
-        while (q != e && in_child(*q))
-          ++q;
-      bool child_created = false;
-      if (!tree_.nodeChildExists(node, child))
-      {
-        // Same rule as OccupancyOcTreeBase::updateNodeRecurs: a childless old node is a pruned
-        // leaf and is expanded; otherwise only the requested child is created.
-        if (!tree_.nodeHasChildren(node) && !created)
-          tree_.expandNode(node);
-        else
-        {
-          tree_.createNodeChild(node, child);
-          child_created = true;
-        }
-        changed = true;
-      }
-      changed |= run(tree_.getNodeChild(node, child), depth + 1, child_created, p, q);
-      p = q;
-    }
-    // Sequential updateNode calls that all abort early never re-evaluate the ancestors either.
-    if (changed && !tree_.pruneNode(node))
-      node->updateOccupancyChildren();
-    return changed;
-  }
-
-private:
-  bool isSaturated(float log_odds, const std::uint64_t* b, const std::uint64_t* e) const
-  {
-    const bool at_max = log_odds >= clamp_max_, at_min = log_odds <= clamp_min_;
-    if (!at_max && !at_min)
-      return false;
-    for (const std::uint64_t* p = b; p != e; ++p)
-      if (((*p & 1) != 0) != at_max)
-        return false;
-    return true;
-  }
-
-  octomap::OcTree& tree_;
-  std::vector<CellChange>* changes_;
-  const float hit_, miss_, clamp_min_, clamp_max_, occupied_;
-};
-}  // namespace
 
 octomap::OcTreeKey keyOfCode(std::uint64_t code)
 {
@@ -207,24 +118,26 @@ void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* sc
   splitSort(codes->data(), codes->data() + codes->size(), 3, scratch, count);
 }
 
+const std::uint64_t* ensureRoot(octomap::OcTree& tree, const std::uint64_t* b, std::vector<CellChange>* changes)
+{
+  if (tree.getRoot() != nullptr)
+    return b;
+  // The root is protected in liboctomap; the first update through the public API creates it.
+  const octomap::OcTreeNode* first = tree.updateNode(keyOfCode(*b), (*b & 1) != 0, false);
+  if (changes)
+    changes->push_back({ keyOfCode(*b), tree.isNodeOccupied(first) });
+  return b + 1;
+}
+
 void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,
                         std::vector<CellChange>* changes)
 {
   if (codes.empty())
     return;
-  const std::uint64_t* b = codes.data();
-  const std::uint64_t* e = b + codes.size();
-  if (tree.getRoot() == nullptr)
-  {
-    // The root is protected in liboctomap; the first update through the public API creates it.
-    const octomap::OcTreeNode* first = tree.updateNode(keyOfCode(*b), (*b & 1) != 0, false);
-    if (changes)
-      changes->push_back({ keyOfCode(*b), tree.isNodeOccupied(first) });
-    ++b;
-    if (b == e)
-      return;
-  }
-  BatchDescent(tree, changes).run(tree.getRoot(), 0, false, b, e);
+  const std::uint64_t* e = codes.data() + codes.size();
+  const std::uint64_t* b = ensureRoot(tree, codes.data(), changes);
+  if (b != e)
+    BatchDescent(tree, tree, changes).run(tree.getRoot(), 0, false, b, e);
 }
 
 }  // namespace builder

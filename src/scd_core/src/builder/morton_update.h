@@ -57,6 +57,13 @@ void sortCodes(std::vector<std::uint64_t>* codes, std::vector<std::uint64_t>* sc
 void applySortedUpdates(octomap::OcTree& tree, const std::vector<std::uint64_t>& codes,
                         std::vector<CellChange>* changes = nullptr);
 
+/**
+ * If the tree has no root yet, applies code *b through OcTree::updateNode (the only public way to
+ * make the root) and reports it in *changes as applySortedUpdates would. @return the codes left: b + 1
+ * if it did, else b.
+ */
+const std::uint64_t* ensureRoot(octomap::OcTree& tree, const std::uint64_t* b, std::vector<CellChange>* changes);
+
 }  // namespace builder
 }  // namespace spatial_change_detection
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -280,6 +281,51 @@ TEST(FastIntegrator, EqualsInsertPointCloudWithDiscretizeAtTheEndsOfKeySpace)
     EXPECT_GT(ours->size(), 1000u) << "shift " << shift;
     EXPECT_TRUE(sameTree(*ours, *discrete)) << "shift " << shift;
   }
+}
+
+/** The six faces of a cube of edge 2 * half_m around the origin, points every step_m. */
+octomap::Pointcloud room(float half_m, float step_m)
+{
+  octomap::Pointcloud pc;
+  for (float u = -half_m; u <= half_m; u += step_m)
+    for (float v = -half_m; v <= half_m; v += step_m)
+      for (float side : { -half_m, half_m })
+      {
+        pc.push_back(side, u, v);
+        pc.push_back(u, side, v);
+        pc.push_back(u, v, side);
+      }
+  return pc;
+}
+
+TEST(FastIntegrator, TwoThreadsGiveTheOneThreadTreeAndChangesInAllEightOctants)
+{
+  // A sensor inside a room around the key-space centre: every stage that threads share (keys,
+  // read-out, tree update split into subtrees) sees voxels of all 8 top-level octants; repeated
+  // scans from moving origins saturate, prune and expand.
+  const octomap::Pointcloud pc = room(1.1f, 0.006f);
+  FastIntegrator one(config(0.05, 1)), two(config(0.05, 2));
+  auto tree_one = one.makeTree(), tree_two = two.makeTree(), discrete = one.makeTree();
+  const octomap::point3d origins[] = { { 0.02f, -0.03f, 0.04f }, { 0.3f, 0.2f, -0.25f }, { -0.4f, -0.1f, 0.3f } };
+  for (int r = 0; r < 3; ++r)
+    for (const octomap::point3d& o : origins)
+    {
+      std::vector<spatial_change_detection::builder::CellChange> changes_one, changes_two;
+      const IntegrationStats s = one.integrate(pc, o, *tree_one, &changes_one);
+      two.integrate(pc, o, *tree_two, &changes_two);
+      discrete->insertPointCloud(pc, o, -1., false, true);
+      ASSERT_GT(s.free_updates + s.occupied_updates, 10000u);  // enough for the threads to split it
+      ASSERT_EQ(changes_two.size(), changes_one.size()) << "round " << r;
+      for (std::size_t i = 0; i < changes_one.size(); ++i)
+        ASSERT_TRUE(changes_two[i].key == changes_one[i].key && changes_two[i].occupied == changes_one[i].occupied)
+            << "change " << i << ", round " << r;
+      EXPECT_EQ(tree_two->size(), tree_one->size()) << "round " << r;
+      EXPECT_EQ(tree_two->calcNumNodes(), tree_two->size()) << "round " << r;
+      EXPECT_TRUE(sameTree(*tree_two, *tree_one)) << "round " << r;
+      EXPECT_TRUE(sameTree(*tree_two, *discrete)) << "round " << r;
+    }
+  for (unsigned i = 0; i < 8; ++i)
+    EXPECT_TRUE(tree_two->nodeChildExists(tree_two->getRoot(), i)) << "octant " << i;
 }
 
 TEST(FastIntegrator, ScanTooWideForTheMarkGridEqualsInsertPointCloudWithDiscretize)

@@ -15,10 +15,11 @@
  *    searchable space would never clear free space inside it (rays entering the box start their
  *    traversal at its face: the same voxels up to floating-point ties at voxel corners).
  * How it is fast: endpoints are discretised and deduplicated in a dense voxel grid, free keys are
- * deduplicated in the same grid (no hash sets), rays are cut to the crop box analytically, rays
- * are cast on num_threads threads, the updates are read out of the grid already in Morton order
- * (no sort), and the tree is updated in one Morton-ordered descent instead of one root-to-leaf
- * search per key.
+ * deduplicated in the same grid (no hash sets), rays are cut to the crop box analytically, the
+ * updates are read out of the grid already in Morton order (no sort), and the tree is updated in
+ * one Morton-ordered descent instead of one root-to-leaf search per key. Points to keys, casting,
+ * the read-out and the tree update each run on num_threads threads: the read-out on disjoint
+ * blocks of the grid, the update on disjoint subtrees (the same tree as on one thread).
  */
 #ifndef SCD_CORE_BUILDER_FAST_INTEGRATOR_H
 #define SCD_CORE_BUILDER_FAST_INTEGRATOR_H
@@ -50,6 +51,10 @@ struct IntegrationStats
   double cast_ms = 0.;              ///< time spent ray casting [ms]
   double sort_ms = 0.;              ///< time spent ordering the updates [ms]
   double update_ms = 0.;            ///< time spent updating the tree [ms]
+  double prepare_cpu_ms = 0.;       ///< CPU time of the prepare stage, all threads [ms]
+  double cast_cpu_ms = 0.;          ///< likewise of the cast [ms]
+  double sort_cpu_ms = 0.;          ///< likewise of the ordering [ms]
+  double update_cpu_ms = 0.;        ///< likewise of the tree update [ms]
 };
 
 /**
@@ -66,6 +71,7 @@ struct CellChange
 class VoxelMarkGrid;
 struct ScanBuffers;
 class ProjectivePass;
+class ParallelUpdate;
 
 /** Integrates point clouds into an OcTree. Not thread-safe; one instance per tree. */
 class FastIntegrator
@@ -117,6 +123,7 @@ private:
   std::unique_ptr<VoxelMarkGrid> grid_;   // reused between scans to avoid reallocating
   std::unique_ptr<ScanBuffers> buffers_;  // likewise: key lists, free lists, update codes
   std::unique_ptr<ProjectivePass> projective_;  // likewise, for depth frames
+  std::unique_ptr<ParallelUpdate> update_;       // likewise, for the tree update
   octomap::Pointcloud frame_points_;             // a depth frame's points in the tree's frame
   std::vector<std::uint64_t> occupied_codes_, free_codes_, frame_codes_;
 };

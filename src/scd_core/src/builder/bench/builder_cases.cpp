@@ -211,7 +211,7 @@ std::string profileLine(const std::vector<Frame>& frames, const sb::IntegratorCo
 {
   sb::FastIntegrator integrator(c);
   auto tree = integrator.makeTree();
-  std::vector<double> total, prep, cast, sort, update;
+  std::vector<double> total, prep, cast, sort, update, cpu, prep_cpu, cast_cpu, sort_cpu, update_cpu;
   sb::IntegrationStats s;
   for (const Frame& f : frames)
   {
@@ -224,13 +224,20 @@ std::string profileLine(const std::vector<Frame>& frames, const sb::IntegratorCo
     cast.push_back(s.cast_ms);
     sort.push_back(s.sort_ms);
     update.push_back(s.update_ms);
+    prep_cpu.push_back(s.prepare_cpu_ms);
+    cast_cpu.push_back(s.cast_cpu_ms);
+    sort_cpu.push_back(s.sort_cpu_ms);
+    update_cpu.push_back(s.update_cpu_ms);
+    cpu.push_back(s.prepare_cpu_ms + s.cast_cpu_ms + s.sort_cpu_ms + s.update_cpu_ms);
   }
-  char b[400];
+  char b[600];
   std::snprintf(b, sizeof b,
                 "@ %.3f m, %d thread(s), %zu frames: total %.1f ms (prepare %.1f, cast %.1f, sort %.1f, update %.1f); "
+                "CPU %.1f ms (prepare %.1f, cast %.1f, sort %.1f, update %.1f); "
                 "last frame: %zu rays, %zu free, %zu occupied updates; tree %zu nodes",
                 c.resolution_m, c.num_threads, frames.size(), median(total), median(prep), median(cast), median(sort),
-                median(update), s.unique_endpoints, s.free_updates, s.occupied_updates, tree->size());
+                median(update), median(cpu), median(prep_cpu), median(cast_cpu), median(sort_cpu), median(update_cpu),
+                s.unique_endpoints, s.free_updates, s.occupied_updates, tree->size());
   return b;
 }
 }  // namespace bench

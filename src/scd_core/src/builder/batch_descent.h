@@ -1,0 +1,157 @@
+/**
+ * @file batch_descent.h
+ * @brief The one Morton-ordered descent behind applySortedUpdates, whole or split into subtrees
+ *        that threads update side by side (private to scd_builder).
+ */
+#ifndef SCD_CORE_BUILDER_BATCH_DESCENT_H
+#define SCD_CORE_BUILDER_BATCH_DESCENT_H
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "morton_update.h"
+
+namespace spatial_change_detection
+{
+namespace builder
+{
+namespace descent_detail
+{
+constexpr unsigned kTreeDepth = 16;
+}  // namespace descent_detail
+
+/**
+ * Applies sorted update codes below one node as sequential OcTree::updateNode calls would (see
+ * applySortedUpdates). Nodes are created, expanded and pruned through `nodes`, which may be
+ * another OcTree than the one they belong to: those calls touch only the node given and the
+ * calling tree's node count, so a thread's own (empty) tree keeps that thread's count.
+ */
+class BatchDescent
+{
+public:
+  BatchDescent(const octomap::OcTree& model, octomap::OcTree& nodes, std::vector<CellChange>* changes)
+    : model_(model)
+    , nodes_(nodes)
+    , changes_(changes)
+    , hit_(model.getProbHitLog())
+    , miss_(model.getProbMissLog())
+    , clamp_min_(model.getClampingThresMinLog())
+    , clamp_max_(model.getClampingThresMaxLog())
+    , occupied_(model.getOccupancyThresLog())
+  {
+  }
+
+  /** @return true if the subtree changed (false: every update was a no-op at a clamping bound). */
+  bool run(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b, const std::uint64_t* e)
+  {
+    if (depth == descent_detail::kTreeDepth)
+      return leaf(node, created, b, e);
+    if (abortsEarly(node, created, b, e))
+      return false;
+    bool changed = false;
+    forEachChild(node, depth, created, b, e,
+                 [&](octomap::OcTreeNode* child, bool child_created, const std::uint64_t* p, const std::uint64_t* q) {
+                   changed |= run(child, depth + 1, child_created, p, q);
+                 },
+                 &changed);
+    // Sequential updateNode calls that all abort early never re-evaluate the ancestors either.
+    if (changed)
+      reevaluate(node);
+    return changed;
+  }
+
+  /** A pruned leaf that these updates cannot change (updateNode's early abort). */
+  bool abortsEarly(const octomap::OcTreeNode* node, bool created, const std::uint64_t* b, const std::uint64_t* e) const
+  {
+    return !model_.nodeHasChildren(node) && !created && isSaturated(node->getLogOdds(), b, e);
+  }
+
+  /**
+   * Calls visit(child, created, first, last) for each child of node (at depth) that codes [b, e)
+   * fall in, in code order, after making sure it exists; sets *changed if one had to be made.
+   */
+  template <class Visit>
+  void forEachChild(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b,
+                    const std::uint64_t* e, const Visit& visit, bool* changed)
+  {
+    const unsigned shift = 3 * (descent_detail::kTreeDepth - 1 - depth) + 1;
+    for (const std::uint64_t* p = b; p != e;)
+    {
+      const unsigned child = unsigned(*p >> shift) & 7u;
+      const auto in_child = [shift, child](std::uint64_t c) { return (unsigned(c >> shift) & 7u) == child; };
+      // Near the root a node holds most of the scan's codes: finding where a child's codes end by
+      // bisection instead of a scan saves a pass over all codes per tree level.
+      const std::uint64_t* q = p + 1;
+      if (e - p > 32)
+        q = std::partition_point(q, e, in_child);
+      else
+        while (q != e && in_child(*q))
+          ++q;
+      bool child_created = false;
+      if (!model_.nodeChildExists(node, child))
+      {
+        // Same rule as OccupancyOcTreeBase::updateNodeRecurs: a childless old node is a pruned
+        // leaf and is expanded; otherwise only the requested child is created.
+        if (!model_.nodeHasChildren(node) && !created)
+          nodes_.expandNode(node);
+        else
+        {
+          nodes_.createNodeChild(node, child);
+          child_created = true;
+        }
+        *changed = true;
+      }
+      visit(model_.getNodeChild(node, child), child_created, p, q);
+      p = q;
+    }
+  }
+
+  /** What updateNode does to each ancestor on its way back up: prune, or take the children's maximum. */
+  void reevaluate(octomap::OcTreeNode* node)
+  {
+    if (!nodes_.pruneNode(node))
+      node->updateOccupancyChildren();
+  }
+
+private:
+  bool leaf(octomap::OcTreeNode* node, bool created, const std::uint64_t* b, const std::uint64_t* e)
+  {
+    const bool hit = (*b & 1) != 0;
+    if (!created && isSaturated(node->getLogOdds(), b, e))
+      return false;  // updateNode's early abort: a leaf at the bound in the update's direction
+    const bool was_occupied = node->getLogOdds() >= occupied_;
+    model_.updateNodeLogOdds(node, hit ? hit_ : miss_);
+    if (changes_)
+    {
+      const bool is_occupied = node->getLogOdds() >= occupied_;
+      if (created || was_occupied != is_occupied)
+        changes_->push_back({ keyOfCode(*b), is_occupied });
+    }
+    return true;
+  }
+
+  bool isSaturated(float log_odds, const std::uint64_t* b, const std::uint64_t* e) const
+  {
+    const bool at_max = log_odds >= clamp_max_, at_min = log_odds <= clamp_min_;
+    if (!at_max && !at_min)
+      return false;
+    for (const std::uint64_t* p = b; p != e; ++p)
+      if (((*p & 1) != 0) != at_max)
+        return false;
+    return true;
+  }
+
+  const octomap::OcTree& model_;  // the tree updated: its sensor model and clamping
+  octomap::OcTree& nodes_;        // creates and deletes nodes, counting them
+  std::vector<CellChange>* changes_;
+  const float hit_, miss_, clamp_min_, clamp_max_, occupied_;
+};
+
+}  // namespace builder
+}  // namespace spatial_change_detection
+
+#endif  // SCD_CORE_BUILDER_BATCH_DESCENT_H
