@@ -53,7 +53,7 @@ public:
     if (abortsEarly(node, created, b, e))
       return false;
     bool changed = false;
-    forEachChild(node, depth, created, b, e,
+    forEachChild(node, depth, created, b, e, [](const std::uint64_t* p) { return *p; },
                  [&](octomap::OcTreeNode* child, bool child_created, const std::uint64_t* p, const std::uint64_t* q) {
                    changed |= run(child, depth + 1, child_created, p, q);
                  },
@@ -71,21 +71,22 @@ public:
   }
 
   /**
-   * Calls visit(child, created, first, last) for each child of node (at depth) that codes [b, e)
-   * fall in, in code order, after making sure it exists; sets *changed if one had to be made.
+   * Calls visit(child, created, first, last) for each child of node (at depth) that items [b, e)
+   * fall in, in order, after making sure it exists; sets *changed if one had to be made. Items
+   * are codes or runs of codes each inside one child, code(item) the (first) code.
    */
-  template <class Visit>
-  void forEachChild(octomap::OcTreeNode* node, unsigned depth, bool created, const std::uint64_t* b,
-                    const std::uint64_t* e, const Visit& visit, bool* changed)
+  template <class Item, class Code, class Visit>
+  void forEachChild(octomap::OcTreeNode* node, unsigned depth, bool created, const Item* b, const Item* e,
+                    const Code& code, const Visit& visit, bool* changed)
   {
     const unsigned shift = 3 * (descent_detail::kTreeDepth - 1 - depth) + 1;
-    for (const std::uint64_t* p = b; p != e;)
+    for (const Item* p = b; p != e;)
     {
-      const unsigned child = unsigned(*p >> shift) & 7u;
-      const auto in_child = [shift, child](std::uint64_t c) { return (unsigned(c >> shift) & 7u) == child; };
+      const unsigned child = unsigned(code(p) >> shift) & 7u;
+      const auto in_child = [&code, shift, child](const Item& c) { return (unsigned(code(&c) >> shift) & 7u) == child; };
       // Near the root a node holds most of the scan's codes: finding where a child's codes end by
       // bisection instead of a scan saves a pass over all codes per tree level.
-      const std::uint64_t* q = p + 1;
+      const Item* q = p + 1;
       if (e - p > 32)
         q = std::partition_point(q, e, in_child);
       else

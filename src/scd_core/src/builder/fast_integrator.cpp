@@ -31,8 +31,19 @@ namespace
 constexpr std::size_t kMaxGridCells = std::size_t(1) << 26;
 // Rays a casting thread takes at a time: a few image rows at 640 px.
 constexpr std::size_t kRaysPerChunk = 2048;
+// Most slab classes of near keys (see Scan::slabClass); more threads share them in dedupe.
+constexpr unsigned kMaxSlabClasses = 4;
 // Points a thread turns into keys at a time: 32 image rows at 640 px.
 constexpr std::size_t kPointsPerKeyChunk = 20480;
+
+/**
+ * Which of `classes` (a power of two) the key's z-slab of 8 voxels falls in: the classes share no
+ * cell, and neighbouring pixels mostly share a slab.
+ */
+unsigned slabClass(const octomap::OcTreeKey& k, unsigned classes)
+{
+  return (unsigned(k[2]) >> 3) & (classes - 1);
+}
 
 bool finite(const octomap::point3d& p)
 {
@@ -98,12 +109,20 @@ struct ScanBuffers
   /** The keys of a run of points (consecutive repeats dropped), made on any thread. */
   struct KeyChunk
   {
-    KeyList near;                          // endpoint voxels inside the range cube
+    std::vector<KeyList> near;             // endpoint voxels inside the range cube, per slab class
     std::vector<octomap::OcTreeKey> far;   // endpoint voxels outside it (surely beyond max_range)
     octomap::OcTreeKey lo, hi;             // over the near keys and the far keys' cut ends
     std::size_t skipped;                   // points without a key
   };
   std::vector<KeyChunk> key_chunks;  // in point order; the first num_key_chunks are this scan's
+  /** A helper thread's share of the endpoint dedupe, appended to the scan's lists after it. */
+  struct DedupePart
+  {
+    std::vector<Ray> rays;
+    std::vector<octomap::OcTreeKey> occupied;
+    std::vector<std::int64_t> touched;
+    std::size_t endpoints = 0;
+  };
   std::size_t num_key_chunks = 0;
   std::vector<Ray> rays;                      // deduplicated rays to cast
   std::vector<octomap::OcTreeKey> occupied;
@@ -114,11 +133,15 @@ struct ScanBuffers
   // Sorting on the helper threads: their scratch and histograms, kept between scans like the rest.
   std::vector<PerThread<std::vector<std::uint64_t>>> thread_scratch;
   std::vector<PerThread<std::vector<std::size_t>>> thread_counts;
-  DrainPieces drain;  // the grid's read-out on several threads
+  std::vector<PerThread<DedupePart>> dedupe_parts;  // [0] unused: thread 0 writes the scan's lists
+  DrainPieces drain;             // the grid's read-out on several threads
+  std::vector<CodeRange> ranges;  // its pieces' codes, for the update (else the codes are in codes)
 
   void clear()
   {
     num_key_chunks = 0;
+    codes.clear();
+    ranges.clear();
     rays.clear();
     occupied.clear();
     touched.clear();
@@ -127,6 +150,15 @@ struct ScanBuffers
 
 namespace
 {
+/** Where a thread's share of the endpoint dedupe goes. */
+struct EndpointLists
+{
+  std::vector<ScanBuffers::Ray>* rays;
+  std::vector<octomap::OcTreeKey>* occupied;
+  std::vector<std::int64_t>* touched;
+  std::size_t endpoints;
+};
+
 /** The per-scan work, on either mark store (dense grid or hash map). */
 struct Scan
 {
@@ -140,6 +172,7 @@ struct Scan
   bool crop_enabled;
   ScanBuffers& buf;
   std::size_t endpoint_voxels = 0;  // distinct endpoint voxels (incl. those too close to carve)
+  unsigned slab_classes = 1;        // near keys' classes (slabClass): a power of two <= threads
 
   Ray cutRay(const octomap::point3d& endpoint) const
   {
@@ -155,23 +188,45 @@ struct Scan
    * or pass->far, growing pass->lo/hi (starting at the origin's key) over the near keys and the far
    * keys' cut ends. A near key equal to the one before is dropped: dedupe would drop it anyway,
    * and neighbouring pixels of a row mostly share a voxel. Dropped without a branch: whether a
-   * pixel starts a new voxel follows no pattern a predictor learns.
+   * pixel starts a new voxel follows no pattern a predictor learns. Near keys go to
+   * pass->near[slabClass(key, slab_classes)], so that dedupe's threads each read only their own keys.
    */
   void keysOf(const octomap::Pointcloud& points, std::size_t first, std::size_t last, double factor, long reach,
               ScanBuffers::KeyChunk* pass) const
   {
+    switch (slab_classes)
+    {
+      case 1:
+        return keysOf<1>(points, first, last, factor, reach, pass);
+      case 2:
+        return keysOf<2>(points, first, last, factor, reach, pass);
+      default:
+        return keysOf<kMaxSlabClasses>(points, first, last, factor, reach, pass);
+    }
+  }
+
+  /** keysOf for kClasses == slab_classes: the output pointers and the box stay in registers. */
+  template <unsigned kClasses>
+  void keysOf(const octomap::Pointcloud& points, std::size_t first, std::size_t last, double factor, long reach,
+              ScanBuffers::KeyChunk* pass) const
+  {
     pass->far.clear();
-    pass->near.resize(last - first);
-    octomap::OcTreeKey* out = pass->near.data();
-    pass->lo = pass->hi = key_origin;
-    pass->skipped = 0;
+    pass->near.resize(kClasses);
+    octomap::OcTreeKey* out[kClasses];
+    for (unsigned c = 0; c < kClasses; ++c)
+    {
+      pass->near[c].resize(last - first);
+      out[c] = pass->near[c].data();
+    }
+    octomap::OcTreeKey lo = key_origin, hi = key_origin;
+    std::size_t skipped = 0;
     std::uint64_t previous = ~std::uint64_t(0);  // no key packs to this
     for (std::size_t j = first; j < last; ++j)
     {
       octomap::OcTreeKey k;
       if (!pointKey(factor, points[j], &k))
       {
-        ++pass->skipped;
+        ++skipped;
         continue;
       }
       bool near = true;
@@ -180,20 +235,30 @@ struct Scan
       if (near)
       {
         const std::uint64_t packed = packKey(k);
-        *out = k;
-        out += packed != previous;
+        const unsigned in_class = slabClass(k, kClasses);
+        // Each class's slot gets the key; only the key's class moves on, and only for a new key.
+        for (unsigned c = 0; c < kClasses; ++c)
+        {
+          *out[c] = k;
+          out[c] += (packed != previous) & (in_class == c);
+        }
         previous = packed;
-        grow(&pass->lo, &pass->hi, k);
+        grow(&lo, &hi, k);
       }
       else
       {
         // Only the cut end (within max_range) needs to be inside the grid.
         pass->far.push_back(k);
-        grow(&pass->lo, &pass->hi, cutRay(tree.keyToCoord(k)).key_end);
+        grow(&lo, &hi, cutRay(tree.keyToCoord(k)).key_end);
       }
     }
-    pass->near.resize(std::size_t(out - pass->near.data()));
+    for (unsigned c = 0; c < kClasses; ++c)
+      pass->near[c].resize(std::size_t(out[c] - pass->near[c].data()));
+    pass->lo = lo;
+    pass->hi = hi;
+    pass->skipped = skipped;
   }
+
 
   /** The ray to an in-range endpoint voxel's centre, shortened by carve_stop. @return false: nothing to carve. */
   bool endpointRay(const octomap::point3d& centre, const octomap::OcTreeKey& k, Ray* r) const
@@ -242,9 +307,54 @@ struct Scan
   template <class Marks>
   void dedupe(Marks& marks)
   {
+    EndpointLists out{ &buf.rays, &buf.occupied, &buf.touched, 0 };
     for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
-      dedupeNear(marks, buf.key_chunks[c].near);
-    // Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera).
+      for (const KeyList& keys : buf.key_chunks[c].near)
+        dedupeNear(marks, keys, &out);
+    endpoint_voxels += out.endpoints;
+    dedupeFar();
+  }
+
+  /**
+   * dedupe on slab_classes threads (> 1), the grid only: thread t takes the near keys of slab
+   * class t (slabClass), so each cell is set by one thread (setBits is no atomic
+   * read-modify-write); the rays, occupied and touched lists of threads 1.. are appended to
+   * thread 0's (the cast, the read-out and the update do not depend on the order of those lists).
+   * The far keys then go as in dedupe.
+   */
+  void dedupeOnThreads(VoxelMarkGrid& marks)
+  {
+    const int num_threads = int(slab_classes);
+    auto& parts = buf.dedupe_parts;
+    parts.resize(std::size_t(num_threads));
+    onThreads(num_threads, [&](int t) {
+      ScanBuffers::DedupePart& part = parts[std::size_t(t)].list;
+      part.rays.clear();
+      part.occupied.clear();
+      part.touched.clear();
+      EndpointLists out{ &part.rays, &part.occupied, &part.touched, 0 };
+      if (t == 0)
+        out = { &buf.rays, &buf.occupied, &buf.touched, 0 };
+      for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
+        dedupeNear(marks, buf.key_chunks[c].near[std::size_t(t)], &out);
+      part.endpoints = out.endpoints;
+    });
+    for (int t = 0; t < num_threads; ++t)
+    {
+      const ScanBuffers::DedupePart& part = parts[std::size_t(t)].list;
+      endpoint_voxels += part.endpoints;
+      if (t == 0)
+        continue;
+      buf.rays.insert(buf.rays.end(), part.rays.begin(), part.rays.end());
+      buf.occupied.insert(buf.occupied.end(), part.occupied.begin(), part.occupied.end());
+      buf.touched.insert(buf.touched.end(), part.touched.begin(), part.touched.end());
+    }
+    dedupeFar();
+  }
+
+  /** Endpoints outside the grid: deduplicated in a hash set (rare for a depth camera). */
+  void dedupeFar()
+  {
     std::unordered_set<std::uint64_t> far_seen;
     for (std::size_t c = 0; c < buf.num_key_chunks; ++c)
       for (const octomap::OcTreeKey& k : buf.key_chunks[c].far)
@@ -255,16 +365,17 @@ struct Scan
         }
   }
 
+  /** Near keys into *out (a thread's share of dedupe). */
   template <class Marks>
-  void dedupeNear(Marks& marks, const KeyList& keys)
+  void dedupeNear(Marks& marks, const KeyList& keys, EndpointLists* out) const
   {
     for (const octomap::OcTreeKey& k : keys)
     {
       const auto i = marks.index(k);
       if (marks.setBits(i, kMarkEndpointSeen) & kMarkEndpointSeen)
         continue;
-      buf.touched.push_back(i);
-      ++endpoint_voxels;
+      out->touched->push_back(i);
+      ++out->endpoints;
       // Like insertPointCloud(discretize = true): the ray goes to the voxel centre.
       const octomap::point3d centre = tree.keyToCoord(k);
       if (max_range < 0. || (centre - origin).norm() <= max_range)
@@ -272,14 +383,14 @@ struct Scan
         if (crop.contains(k))
         {
           marks.setBits(i, kMarkOccupied);
-          buf.occupied.push_back(k);
+          out->occupied->push_back(k);
         }
         Ray r;
         if (endpointRay(centre, k, &r))
-          buf.rays.push_back(r);
+          out->rays->push_back(r);
       }
       else
-        buf.rays.push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
+        out->rays->push_back(cutRay(centre));  // deduplicated by endpoint voxel, as liboctomap does
     }
   }
 
@@ -472,7 +583,10 @@ void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Sta
 /** The grid holds every marked voxel: read them out in order instead of sorting cast lists. */
 void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* stats, StageClock* t)
 {
-  scan.dedupe(marks);
+  if (scan.slab_classes > 1)
+    scan.dedupeOnThreads(marks);
+  else
+    scan.dedupe(marks);
   stats->unique_endpoints = scan.endpoint_voxels;
   double prepare_ms, prepare_cpu_ms;
   t->lap(&prepare_ms, &prepare_cpu_ms);
@@ -482,9 +596,26 @@ void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* st
   t->lap(&stats->cast_ms, &stats->cast_cpu_ms);
   ScanBuffers& buf = scan.buf;
   buf.codes.clear();
-  drainMorton(marks, scan.crop_enabled ? &scan.crop : nullptr, threads, &buf.drain, &buf.codes);
+  buf.ranges.clear();
+  const KeyBox* crop = scan.crop_enabled ? &scan.crop : nullptr;
+  std::size_t updates = 0;
+  if (threads > 1)
+  {
+    drainMortonPieces(marks, crop, threads, &buf.drain);
+    for (std::size_t i = 0; i < buf.drain.corners.size(); ++i)
+    {
+      const std::vector<std::uint64_t>& piece = buf.drain.codes[i];
+      buf.ranges.push_back({ piece.data(), piece.data() + piece.size() });
+    }
+    updates = buf.drain.total;
+  }
+  else
+  {
+    drainMorton(marks, crop, &buf.codes);
+    updates = buf.codes.size();
+  }
   stats->occupied_updates = buf.occupied.size();
-  stats->free_updates = buf.codes.size() - buf.occupied.size();
+  stats->free_updates = updates - buf.occupied.size();
   t->lap(&stats->sort_ms, &stats->sort_cpu_ms);
 }
 }  // namespace
@@ -552,6 +683,8 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
   const double factor = 1. / tree.getResolution();
   // Chunks taken as the threads go: a static half each made the frame wait up to 10 ms for a
   // thread that waited for a core on a busy machine.
+  while (scan.slab_classes * 2 <= std::min(unsigned(config_.num_threads), kMaxSlabClasses))
+    scan.slab_classes *= 2;
   octomap::OcTreeKey lo, hi;
   scan.keysOfAll(points_world, factor, reach, config_.num_threads, &lo, &hi, &stats.skipped_points);
 
@@ -569,7 +702,10 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     VoxelMarkMap map;  // not thread-safe: one thread
     runScan(scan, map, 1, &stats, &t);
   }
-  update_->apply(tree, buffers_->codes, config_.num_threads, changes);
+  if (buffers_->ranges.empty())
+    update_->apply(tree, buffers_->codes, config_.num_threads, changes);
+  else
+    update_->apply(tree, buffers_->ranges, config_.num_threads, changes);
   t.lap(&stats.update_ms, &stats.update_cpu_ms);
   return stats;
 }

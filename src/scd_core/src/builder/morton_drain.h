@@ -189,31 +189,27 @@ inline void drainMorton(VoxelMarkGrid& grid, const KeyBox* crop, std::vector<std
   drain.node(root, drain_detail::kKeyBits - drain_detail::kBrickBits);
 }
 
-/** Lists drainMorton's work in pieces for several threads; kept between scans. */
+/** drainMorton's result in pieces, for several threads; kept between scans. */
 struct DrainPieces
 {
-  std::vector<std::array<unsigned, 3>> corners;         // nodes of 2^kLevel bricks, Morton order
-  std::vector<std::vector<std::uint64_t>> codes;        // per node
-  std::vector<std::size_t> offsets;                     // of each node's codes in the result
-  static constexpr unsigned kLevel = 2;                 // 4^3 bricks, 32^3 voxels a node
+  static constexpr unsigned kLevel = 2;                 // 4^3 bricks, 32^3 voxels a piece
+  std::vector<std::array<unsigned, 3>> corners;         // pieces overlapping the grid, Morton order
+  std::vector<std::vector<std::uint64_t>> codes;        // per piece (the first corners.size())
+  std::size_t total = 0;                                // codes in all pieces
 };
 
 /**
- * drainMorton on `threads` threads: the grid's nodes of 32^3 voxels (disjoint blocks of cells, in
- * Morton order) are read out as threads take them, each into its own list, and the lists are then
- * copied into *codes in order, also on the threads. The same result as drainMorton.
+ * drainMorton on `threads` threads, leaving the codes in pieces: the grid's nodes of 32^3 voxels
+ * (a tree node at depth 11; disjoint blocks of cells) are read out as the threads take them, each
+ * into its own list. The lists in order hold what drainMorton appends; they are not copied into
+ * one (the tree update takes them as they are, see ParallelUpdate).
  */
-inline void drainMorton(VoxelMarkGrid& grid, const KeyBox* crop, int threads, DrainPieces* pieces,
-                        std::vector<std::uint64_t>* codes)
+inline void drainMortonPieces(VoxelMarkGrid& grid, const KeyBox* crop, int threads, DrainPieces* pieces)
 {
-  if (threads <= 1)
-  {
-    drainMorton(grid, crop, codes);
-    return;
-  }
   const unsigned root[3] = { 0, 0, 0 };
   pieces->corners.clear();
-  drain_detail::Drain(grid, crop, codes)
+  std::vector<std::uint64_t> none;
+  drain_detail::Drain(grid, crop, &none)
       .forEachNode(root, drain_detail::kKeyBits - drain_detail::kBrickBits, DrainPieces::kLevel,
                    [pieces](const unsigned* c) { pieces->corners.push_back({ c[0], c[1], c[2] }); });
   const std::size_t n = pieces->corners.size();
@@ -224,14 +220,9 @@ inline void drainMorton(VoxelMarkGrid& grid, const KeyBox* crop, int threads, Dr
     piece->clear();
     drain_detail::Drain(grid, crop, piece).node(pieces->corners[i].data(), DrainPieces::kLevel);
   });
-  pieces->offsets.resize(n + 1);
-  pieces->offsets[0] = codes->size();
+  pieces->total = 0;
   for (std::size_t i = 0; i < n; ++i)
-    pieces->offsets[i + 1] = pieces->offsets[i] + pieces->codes[i].size();
-  codes->resize(pieces->offsets[n]);
-  forEachOnThreads(threads, n, [&](int, std::size_t i) {
-    std::copy(pieces->codes[i].begin(), pieces->codes[i].end(), codes->begin() + std::ptrdiff_t(pieces->offsets[i]));
-  });
+    pieces->total += pieces->codes[i].size();
 }
 
 }  // namespace builder

@@ -1,5 +1,6 @@
 #include "parallel_update.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "batch_descent.h"
@@ -52,11 +53,36 @@ void ParallelUpdate::apply(octomap::OcTree& tree, const std::vector<std::uint64_
     applySortedUpdates(tree, codes, changes);
     return;
   }
-  const std::uint64_t* e = codes.data() + codes.size();
-  const std::uint64_t* b = ensureRoot(tree, codes.data(), changes);
+  // One range per node at kSplitDepth: its codes share the bits above that node's 15 key bits.
+  constexpr unsigned kNodeShift = 3 * (descent_detail::kTreeDepth - kSplitDepth) + 1;
+  ranges_.clear();
+  const std::uint64_t* b = codes.data();
+  const std::uint64_t* e = b + codes.size();
+  for (const std::uint64_t* p = b; p != e;)
+  {
+    const std::uint64_t node = *p >> kNodeShift;
+    const std::uint64_t* q = p + 1;
+    while (q != e && (*q >> kNodeShift) == node)
+      ++q;
+    ranges_.push_back({ p, q });
+    p = q;
+  }
+  apply(tree, ranges_, threads, changes);
+}
+
+void ParallelUpdate::apply(octomap::OcTree& tree, std::vector<CodeRange> ranges, int threads,
+                           std::vector<CellChange>* changes)
+{
+  ranges.erase(std::remove_if(ranges.begin(), ranges.end(), [](const CodeRange& r) { return r.b == r.e; }),
+               ranges.end());
+  if (ranges.empty())
+    return;
+  ranges.front().b = ensureRoot(tree, ranges.front().b, changes);
+  if (ranges.front().b == ranges.front().e)
+    ranges.erase(ranges.begin());
   tasks_.clear();
   frames_.clear();
-  plan(tree, tree.getRoot(), 0, false, b, e, kNoParent);
+  plan(tree, tree.getRoot(), 0, false, ranges.data(), ranges.data() + ranges.size(), kNoParent);
   while (counters_.size() < std::size_t(threads))
     counters_.emplace_back(new NodeCounter);
   if (changes && task_changes_.size() < tasks_.size())
@@ -67,7 +93,7 @@ void ParallelUpdate::apply(octomap::OcTree& tree, const std::vector<std::uint64_
     if (task_changes)
       task_changes->clear();
     task.changed = BatchDescent(tree, *counters_[t], task_changes)
-                       .run(task.node, kSplitDepth, task.created, task.b, task.e);
+                       .run(task.node, kSplitDepth, task.created, task.codes.b, task.codes.e);
   });
   for (int t = 0; t < threads; ++t)
     counters_[t]->moveCountTo(tree);
@@ -77,24 +103,25 @@ void ParallelUpdate::apply(octomap::OcTree& tree, const std::vector<std::uint64_
       changes->insert(changes->end(), task_changes_[i].begin(), task_changes_[i].end());
 }
 
-/** BatchDescent::run above kSplitDepth, leaving each node at that depth as a task. */
+/** BatchDescent::run above kSplitDepth, leaving each node at that depth (one range) as a task. */
 void ParallelUpdate::plan(octomap::OcTree& tree, octomap::OcTreeNode* node, unsigned depth, bool created,
-                          const std::uint64_t* b, const std::uint64_t* e, std::size_t parent)
+                          const CodeRange* b, const CodeRange* e, std::size_t parent)
 {
   if (depth == kSplitDepth)
   {
-    tasks_.push_back({ node, created, b, e, parent, false });
+    tasks_.push_back({ node, created, *b, parent, false });
     return;
   }
   BatchDescent descent(tree, tree, nullptr);
-  if (descent.abortsEarly(node, created, b, e))
+  if (std::all_of(b, e, [&](const CodeRange& r) { return descent.abortsEarly(node, created, r.b, r.e); }))
     return;
   const std::size_t self = frames_.size();
   frames_.push_back({ node, parent, false });
   bool made_child = false;
-  descent.forEachChild(node, depth, created, b, e,
-                       [&](octomap::OcTreeNode* child, bool child_created, const std::uint64_t* p,
-                           const std::uint64_t* q) { plan(tree, child, depth + 1, child_created, p, q, self); },
+  descent.forEachChild(node, depth, created, b, e, [](const CodeRange* r) { return *r->b; },
+                       [&](octomap::OcTreeNode* child, bool child_created, const CodeRange* p, const CodeRange* q) {
+                         plan(tree, child, depth + 1, child_created, p, q, self);
+                       },
                        &made_child);
   if (made_child)
     frames_[self].changed = true;

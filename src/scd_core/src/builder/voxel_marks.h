@@ -124,7 +124,7 @@ public:
     out[1] = std::int64_t(1) << bx_;
     out[2] = std::int64_t(1) << (bx_ + by_);
   }
-  /** @return the flags before setting bits. Single-threaded use only (no read-modify-write). */
+  /** @return the flags before setting bits. No atomic read-modify-write: threads may only set distinct cells. */
   std::uint8_t setBits(std::int64_t i, std::uint8_t bits)
   {
     const std::uint8_t before = cells_[i];
