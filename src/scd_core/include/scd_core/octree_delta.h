@@ -1,0 +1,63 @@
+/**
+ * @file octree_delta.h
+ * @brief A map's change as data: the builder's nodes over the changed boxes, which a receiver
+ *        holding the map before the change applies to get the map after it, node for node (same
+ *        structure, same log-odds, inner nodes included) without the whole map. ROS-free.
+ */
+#ifndef SCD_CORE_OCTREE_DELTA_H
+#define SCD_CORE_OCTREE_DELTA_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "scd_core/builder/changed_bounds.h"
+
+namespace spatial_change_detection
+{
+/**
+ * Replacements of whole cells. Entry i is the sender's node at depths[i] holding keys[i]: a cell
+ * of cell_depth, or the pruned leaf above it that holds the cell. Its subtree is node_counts[i]
+ * nodes of log_odds / child_masks in pre-order (bit c of a mask: child c follows); 0 nodes: the
+ * cell is unknown (no node) in the sender's map.
+ */
+struct OctreeDelta
+{
+  unsigned cell_depth = 0;
+  std::vector<octomap::OcTreeKey> keys;
+  std::vector<std::uint8_t> depths;
+  std::vector<std::uint32_t> node_counts;
+  std::vector<float> log_odds;
+  std::vector<std::uint8_t> child_masks;
+};
+
+/// Cells of 16 x 16 x 16 leaves: a box's edge costs at most 15 leaves of overshoot per side.
+constexpr unsigned kDeltaCellLevels = 4;
+
+/**
+ * The nodes of `tree` over every cell of depth tree depth - kDeltaCellLevels that meets one of
+ * `boxes` (max-depth keys, inclusive): applied to the tree as it was before the changes the boxes
+ * hold (ChangedBoundsTracker's contract), it gives `tree`.
+ */
+OctreeDelta extractDelta(const octomap::OcTree& tree, const std::vector<builder::KeyBounds>& boxes);
+
+/**
+ * Replaces the delta's cells in `tree` with its nodes and updates the inner nodes above them (the
+ * maximum of their children, as octomap keeps them).
+ * @return false and *error (tree untouched) if the delta is malformed: arrays of unequal
+ *         lengths, a depth beyond the cell depth or the tree's, node counts that do not match
+ *         the masks, or a cell depth other than the tree's.
+ */
+bool applyDelta(const OctreeDelta& delta, octomap::OcTree* tree, std::string* error);
+
+/**
+ * Whether the trees hold the same nodes (keys, depths, log-odds, inner nodes included) in the
+ * same structure; else *difference names the first one that differs.
+ */
+bool sameOcTree(const octomap::OcTree& a, const octomap::OcTree& b, std::string* difference);
+
+}  // namespace spatial_change_detection
+
+#endif  // SCD_CORE_OCTREE_DELTA_H
