@@ -46,6 +46,7 @@ add_library(${PROJECT_NAME}
   src/detection_config.cpp
   src/incidence.cpp
   src/incremental_detection.cpp
+  src/octree_delta.cpp
   src/octree_io.cpp
   src/regions_io.cpp
   src/registration.cpp
@@ -162,6 +163,10 @@ if(CATKIN_ENABLE_TESTING)
   # Incremental cycles against the full comparison, with the builder's changed boxes.
   core_add_gtest(scd_test_incremental test/test_incremental_detection.cpp)
   target_link_libraries(scd_test_incremental scd_builder)
+
+  # Deltas applied in turn give the sender's tree; the test makes its trees with the integrator.
+  core_add_gtest(scd_test_octree_delta test/test_octree_delta.cpp)
+  target_link_libraries(scd_test_octree_delta scd_builder)
 
   core_add_gtest(scd_test_result_json test/cli/test_result_json.cpp src/cli/result_json.cpp)
   target_include_directories(scd_test_result_json PRIVATE src/cli)
