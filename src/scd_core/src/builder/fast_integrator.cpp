@@ -10,6 +10,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "brick_cover.h"
 #include "morton_drain.h"
 #include "morton_update.h"
 #include "parallel_update.h"
@@ -472,8 +473,8 @@ struct Scan
  * the threads rarely write the same cache lines of the marks (interleaved rays did, all the time);
  * taking chunks as they go balances long and short rays.
  */
-template <class Marks>
-void castAll(const Scan& scan, Marks& marks, int n)
+template <class Marks, class First>
+void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread0)
 {
   auto& free = scan.buf.free;
   free.resize(n);
@@ -493,6 +494,7 @@ void castAll(const Scan& scan, Marks& marks, int n)
   std::vector<std::thread> threads;
   for (int t = 1; t < n; ++t)
     threads.emplace_back(work, t);
+  first_on_thread0();
   work(0);
   for (std::thread& t : threads)
     t.join();
@@ -573,7 +575,7 @@ void runScan(Scan& scan, Marks& marks, int threads, IntegrationStats* stats, Sta
   t->lap(&prepare_ms, &prepare_cpu_ms);
   stats->prepare_ms += prepare_ms;
   stats->prepare_cpu_ms += prepare_cpu_ms;
-  castAll(scan, marks, threads);
+  castAll(scan, marks, threads, [] {});
   t->lap(&stats->cast_ms, &stats->cast_cpu_ms);
   // Clearing marks from several threads is safe: every thread only writes zeros (relaxed stores).
   collectCodes(scan, marks, threads > 1, stats);
@@ -592,7 +594,14 @@ void runScan(Scan& scan, VoxelMarkGrid& marks, int threads, IntegrationStats* st
   t->lap(&prepare_ms, &prepare_cpu_ms);
   stats->prepare_ms += prepare_ms;
   stats->prepare_cpu_ms += prepare_cpu_ms;
-  castAll(scan, marks, threads);
+  // The cover pass reads the rays and endpoint marks only, never a cell: beside the casting.
+  castAll(scan, marks, threads, [&] {
+    double origin_key[3];
+    for (unsigned a = 0; a < 3; ++a)
+      origin_key[a] = double(scan.origin(a)) / scan.tree.getResolution() + 32768.;
+    coverBricks(marks, origin_key, scan.buf.rays, [](const ScanBuffers::Ray& r) { return r.key_end; },
+                scan.buf.touched);
+  });
   t->lap(&stats->cast_ms, &stats->cast_cpu_ms);
   ScanBuffers& buf = scan.buf;
   buf.codes.clear();

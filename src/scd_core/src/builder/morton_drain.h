@@ -13,6 +13,7 @@
 #include <cstring>
 #include <vector>
 
+#include "brick_cover.h"
 #include "morton_update.h"
 #include "ray_caster.h"
 #include "thread_team.h"
@@ -106,6 +107,10 @@ public:
 private:
   void brick(const unsigned b[3])
   {
+    if (!(grid_.brickFlags()[(std::size_t(b[2] - lo_[2]) * grid_.bricks(1) + (b[1] - lo_[1])) * grid_.bricks(0) +
+                             (b[0] - lo_[0])] &
+          cover_detail::kCovered))
+      return;  // no mark can lie in it (coverBricks)
     // The brick's 64 rows of 8 voxels along x (8-byte aligned: see VoxelMarkGrid::reset).
     std::uint64_t rows[64];
     std::uint64_t any = 0;

@@ -12,6 +12,7 @@
 #include <new>
 #include <memory>
 #include <unordered_map>
+#include <vector>
 
 #include <octomap/OcTreeKey.h>
 
@@ -83,6 +84,10 @@ public:
     const std::size_t cells = (std::size_t(1) << (bx_ + by_)) * ez_;
     if (cells > max_cells)
       return false;
+    for (unsigned a = 0; a < 3; ++a)
+      bricks_[a] = unsigned(extent(a) >> kBrickBits);
+    // Every scan starts with no brick flagged (see brickFlags).
+    brick_flags_.assign(std::size_t(bricks_[0]) * bricks_[1] * bricks_[2], 0);
     if (cells > capacity_)
     {
       std::free(cells_);
@@ -115,6 +120,15 @@ public:
   const octomap::OcTreeKey& low() const { return lo_; }
   /** Voxels covered along axis a (whole bricks). */
   std::size_t extent(unsigned a) const { return a == 0 ? std::size_t(1) << bx_ : a == 1 ? std::size_t(1) << by_ : ez_; }
+  /** Bricks along axis a. */
+  unsigned bricks(unsigned a) const { return bricks_[a]; }
+  /**
+   * One byte per brick (x fastest, grid-relative brick coordinates), zeroed by reset(): a scan's
+   * cover pass (brick_cover.h) flags the bricks its marks may lie in, so the read-out skips the
+   * others without reading their cells.
+   */
+  std::uint8_t* brickFlags() { return brick_flags_.data(); }
+  const std::uint8_t* brickFlags() const { return brick_flags_.data(); }
   /** The cells; for one thread once casting is over (see drainMorton). */
   std::uint8_t* data() { return cells_; }
   /** Index steps per key step on x, y, z. */
@@ -187,6 +201,8 @@ public:
 
 private:
   std::uint8_t* cells_ = nullptr;  // calloc'ed; accessed with relaxed atomics while casting
+  std::vector<std::uint8_t> brick_flags_;
+  unsigned bricks_[3] = { 0, 0, 0 };
   std::size_t capacity_ = 0;
   octomap::OcTreeKey lo_;
   unsigned bx_ = 0, by_ = 0;
