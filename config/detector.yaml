@@ -10,6 +10,9 @@ input_timeout_s: 5.0         # [s] warn every this long, naming the topic, while
 incremental: true            # octree mode: re-compare only where the builder's octomap_changes say the target changed (the
                              #       same result as a full comparison); false = every cycle compares the whole map
 changes_topic: ""            # scd_msgs/OctomapChanges topic; "" = octomap_changes beside the target topic (octree_builder's)
+target_deltas: true          # octree mode: keep a copy of the target map from the builder's octomap_delta (the same map as each
+                             #       full one) and take the full map only to start and after a gap; false = decode each map
+delta_topic: ""              # scd_msgs/OctomapDelta topic; "" = octomap_delta beside the target topic (octree_builder's)
 fixed_frame: world           # REP 105 fixed frame the octrees must arrive in (map: mobile robot, world: fixed arm); regions and
                              #       searchable files without frame_id are in it; "" = whatever frame the target has
 viewpoints_m: []             # [m] [[x, y, z], ...] sensor positions in fixed_frame (a static camera: its one position): a change

@@ -3,7 +3,7 @@ project(scd_msgs)
 
 find_package(catkin REQUIRED COMPONENTS geometry_msgs message_generation std_msgs)
 
-add_message_files(FILES AxisAlignedBox.msg Inconsistency.msg InconsistencyArray.msg OctomapChanges.msg)
+add_message_files(FILES AxisAlignedBox.msg Inconsistency.msg InconsistencyArray.msg OctomapChanges.msg OctomapDelta.msg)
 add_service_files(FILES FilePath.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 

@@ -1,8 +1,9 @@
 # Targets of the detector part (detector_node, the octree message conversions, tests). The
 # ROS-free core and the detect CLI are the scd_core package.
 
-# octomap_compat_msgs::Octomap <-> liboctomap trees (used by the detector and the octree builder).
-add_library(scd_ros_conversions src/octomap_conversions.cpp)
+# octomap_compat_msgs::Octomap <-> liboctomap trees, scd_msgs::OctomapDelta <-> OctreeDelta (used by the
+# detector and the octree builder).
+add_library(scd_ros_conversions src/octomap_conversions.cpp src/delta_conversions.cpp)
 add_dependencies(scd_ros_conversions ${catkin_EXPORTED_TARGETS})
 target_link_libraries(scd_ros_conversions ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
 
@@ -15,6 +16,7 @@ add_executable(detector_node
   src/node/camera_views.cpp
   src/node/cells_cloud.cpp
   src/node/changes_feed.cpp
+  src/node/delta_feed.cpp
   src/node/detector_main.cpp
   src/node/detector_node.cpp
   src/node/outputs.cpp
@@ -45,6 +47,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/detector_head_on.test DEPENDENCIES detector_node)
   add_rostest(test/detector_fixed_camera.test DEPENDENCIES detector_node)
   add_rostest(test/detector_incremental.test DEPENDENCIES detector_node octree_builder_node)
+  # The detector's copy of the target map from the builder's deltas equals its full maps.
+  add_rostest_gtest(scd_rostest_delta_copy test/delta_copy.test test/delta_copy_rostest.cpp src/node/delta_feed.cpp)
+  add_dependencies(scd_rostest_delta_copy octree_builder_node)
+  target_link_libraries(scd_rostest_delta_copy scd_ros_conversions ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   # Launches the documented examples (launch/, READMEs); needs scenario_sim and the builder.
   add_rostest(test/launch_examples.test DEPENDENCIES detector_node octree_builder_node)
 endif()

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""rostest: the detector's incremental cycles give the clusters of a full comparison, live.
+"""rostest: the detector's incremental cycles, on its own copy of the map from the builder's
+deltas or on each decoded map, give the clusters of a full comparison of each map, live.
 
 A room (1.6 x 1.0 x 1.0 m, 5 cm) with a wall at its back; the model also holds a box the clouds
 never show (missing). The clouds show the wall and a box that moves twice (exceeding, then free
@@ -68,8 +69,10 @@ class DetectorIncremental(unittest.TestCase):
         model_pub = rospy.Publisher("/model_octomap", Octomap, queue_size=1, latch=True)
         cloud_pub = rospy.Publisher("/test_cloud", PointCloud2, queue_size=5)
         incremental = ByStamp("/detector_incremental/inconsistencies")
+        from_changes = ByStamp("/detector_changes/inconsistencies")
         full = ByStamp("/detector_full/inconsistencies")
         modes = Counter("/detector_incremental/compare_mode", String)
+        changes_modes = Counter("/detector_changes/compare_mode", String)
         changes = Counter("/octomap_changes", OctomapChanges)
         model_pub.publish(octomap_msg(MODEL_BOXES, res=0.05, binary=False))
         deadline = time.time() + 20
@@ -85,22 +88,29 @@ class DetectorIncremental(unittest.TestCase):
                 time.sleep(0.2)
         time.sleep(3.0)  # the last maps compared by both
 
-        with incremental.lock, full.lock:
+        with incremental.lock, full.lock, from_changes.lock:
             common = sorted(set(incremental.results) & set(full.results))
             pairs = [(incremental.results[s], full.results[s]) for s in common]
-        with modes.lock:
+            common_changes = sorted(set(from_changes.results) & set(full.results))
+            pairs_changes = [(from_changes.results[s], full.results[s]) for s in common_changes]
+        with modes.lock, changes_modes.lock:
             kinds = [m.data for m in modes.values]
+            changes_kinds = [m.data for m in changes_modes.values]
         with changes.lock:
             boxes = sum(len(m.boxes) for m in changes.values)
             sequences = [m.sequence for m in changes.values]
         self.assertGreaterEqual(len(pairs), 5, "too few maps compared by both detectors")
+        self.assertGreaterEqual(len(pairs_changes), 5, "too few maps compared by the decoding detectors")
         for i, (a, b) in enumerate(pairs):
-            self.assertEqual(a, b, "map %d of %d: incremental and full comparison differ" % (i, len(pairs)))
+            self.assertEqual(a, b, "map %d of %d: delta copy (incremental) and full comparison differ" % (i, len(pairs)))
+        for i, (a, b) in enumerate(pairs_changes):
+            self.assertEqual(a, b, "map %d of %d: incremental and full comparison differ" % (i, len(pairs_changes)))
         # Not vacuous: the clusters changed over the pass, and most cycles were incremental.
         self.assertGreater(len({str(b) for _, b in pairs}), 2)
         self.assertTrue(any(kind == 0 for kind, *_ in pairs[-1][1]), "no exceeding cluster at the end")
         self.assertTrue(any(kind == 1 for kind, *_ in pairs[-1][1]), "no missing cluster at the end: %s" % (pairs[-1][1],))
         self.assertGreaterEqual(kinds.count("incremental"), 5, kinds)
+        self.assertGreaterEqual(changes_kinds.count("incremental"), 5, changes_kinds)
         self.assertGreater(boxes, 0)
         self.assertEqual(sequences, sorted(sequences))
 

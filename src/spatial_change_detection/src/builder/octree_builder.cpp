@@ -11,7 +11,9 @@
 #include "spatial_change_detection/builder/changed_cells_cloud.h"
 #include "spatial_change_detection/builder/cloud_conversion.h"
 #include "spatial_change_detection/builder/occupancy_markers.h"
+#include "scd_core/octree_delta.h"
 #include "scd_core/octree_io.h"
+#include "spatial_change_detection/delta_conversions.h"
 #include "spatial_change_detection/octomap_conversions.h"
 
 namespace spatial_change_detection
@@ -79,6 +81,9 @@ OctreeBuilder::OctreeBuilder(ros::NodeHandle nh, ros::NodeHandle pnh, const Buil
   changes_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("changed_cells", 5);
   // Latched: a detector that joins late pairs the latched map with its changes message.
   octomap_changes_pub_ = nh_.advertise<scd_msgs::OctomapChanges>("octomap_changes", 10, true);
+  // Latched likewise; a detector that falls behind by more than the queue sees a gap and takes a
+  // full map.
+  delta_pub_ = nh_.advertise<scd_msgs::OctomapDelta>("octomap_delta", 20, true);
   // The global /diagnostics topic, as every ROS driver reports its health.
   diagnostics_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
   save_srv_ = pnh_.advertiseService("save", &OctreeBuilder::onSave, this);
@@ -174,7 +179,7 @@ IntegrationStats OctreeBuilder::integrateTracked(const octomap::point3d& origin,
   // Tracking costs a little per updated voxel: only while someone listens.
   const bool track = changes_pub_.getNumSubscribers() > 0;
   // The changed region costs a pass over the points and two walks over the box's surface.
-  const bool bounds = octomap_changes_pub_.getNumSubscribers() > 0;
+  const bool bounds = octomap_changes_pub_.getNumSubscribers() > 0 || delta_pub_.getNumSubscribers() > 0;
   if (bounds)
     changed_bounds_.beforeScan(points_, origin, integrator_.config(), *tree_);
   else
@@ -304,13 +309,28 @@ void OctreeBuilder::onMapSubscriber(bool binary)
 
 void OctreeBuilder::publishChanges(const ros::Time& stamp)
 {
+  bool all = false;
+  const std::vector<KeyBounds> boxes = changed_bounds_.take(&all);
+  scd_msgs::OctomapDelta delta;
+  delta.changes = changesMessage(boxes, all, stamp);
+  octomap_changes_pub_.publish(delta.changes);
+  if (delta_pub_.getNumSubscribers() == 0)
+    return;  // extracting the nodes costs a walk over the changed cells
+  delta.cell_depth = static_cast<std::uint8_t>(tree_->getTreeDepth() - kDeltaCellLevels);
+  if (!delta.changes.full)
+    deltaToMsg(extractDelta(*tree_, boxes), &delta);
+  delta_pub_.publish(delta);
+}
+
+scd_msgs::OctomapChanges OctreeBuilder::changesMessage(const std::vector<KeyBounds>& boxes, bool all,
+                                                       const ros::Time& stamp)
+{
   scd_msgs::OctomapChanges changes;
   changes.header.frame_id = config_.frame_id;
   changes.header.stamp = stamp;
   changes.resolution = tree_->getResolution();
   changes.sequence = ++publications_;
-  bool all = false;
-  for (const KeyBounds& box : changed_bounds_.take(&all))
+  for (const KeyBounds& box : boxes)
   {
     const AxisBox m = toMetres(*tree_, box);
     scd_msgs::AxisAlignedBox out;
@@ -323,7 +343,7 @@ void OctreeBuilder::publishChanges(const ros::Time& stamp)
     changes.boxes.push_back(out);
   }
   changes.full = all || changes.sequence == 1;  // the first map: nothing earlier to build on
-  octomap_changes_pub_.publish(changes);
+  return changes;
 }
 
 bool OctreeBuilder::saveToConfiguredPath()
@@ -419,6 +439,7 @@ void OctreeBuilder::onReconfigure(OctreeBuilderConfig& c, std::uint32_t)
     return;
   }
   integrator_.applySensorModel(*tree_);
+  changed_bounds_.markAll();  // the new clamps may change any leaf
   config_.integrator.sensor_model = integrator_.config().sensor_model;
   ROS_INFO("octree_builder: sensor model: %s", integrator_.config().toString().c_str());
 }

@@ -40,6 +40,7 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   applySearchableFile();
   reconfigure_server_->setCallback([this](DetectorConfig& c, uint32_t level) { reconfigure(c, level); });
   target_sub_ = nh_.subscribe("target_octomap", 1, &DetectorNode::targetCallback, this);
+  target_topic_ = target_sub_.getTopic();
   if (!node_config_.camera_frame.empty())
   {
     camera_views_ = std::make_unique<CameraViewTracker>(nh_, node_config_.fixed_frame, node_config_.camera_frame);
@@ -51,8 +52,10 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   if (node_config_.mode == "octree")
   {
     model_sub_ = nh_.subscribe("model_octomap", 1, &DetectorNode::modelCallback, this);
-    if (node_config_.incremental)
-      changes_ = std::make_unique<ChangesFeed>(nh_, changesTopic(node_config_.changes_topic, target_sub_.getTopic()));
+    if (node_config_.target_deltas)
+      deltas_ = std::make_unique<DeltaFeed>(nh_, deltaTopic(node_config_.delta_topic, target_topic_));
+    else if (node_config_.incremental)
+      changes_ = std::make_unique<ChangesFeed>(nh_, changesTopic(node_config_.changes_topic, target_topic_));
   }
   else
   {
@@ -162,6 +165,48 @@ bool DetectorNode::decodeLatestTarget()
   return ok;
 }
 
+bool DetectorNode::advanceTarget()
+{
+  if (latest_target_ && (need_full_ || target_sequence_ == 0))
+  {
+    if (deltas_->pending(latest_target_->header, target_arrival_))
+      return false;
+    // 0: no delta pairs it (a target without deltas): used alone, as without ~target_deltas.
+    const std::uint64_t sequence = deltas_->sequenceOf(latest_target_->header);
+    if (sequence != 0 && sequence < deltas_->needFrom())
+      latest_target_.reset();  // a latched map older than the deltas kept
+    else if (decodeLatestTarget())
+    {
+      target_sequence_ = sequence;
+      need_full_ = sequence == 0;
+      delta_boxes_valid_ = false;
+      delta_boxes_.clear();
+      if (sequence != 0)
+        ROS_INFO_THROTTLE(kThrottleS, "target map %lu decoded; deltas from %s keep it from now on",
+                          static_cast<unsigned long>(sequence), deltas_->topic().c_str());
+    }
+  }
+  if (target_.tree && target_sequence_ != 0 && !need_full_)
+  {
+    const std::uint64_t before = target_sequence_;
+    need_full_ = !deltas_->advance(target_.tree.get(), &target_sequence_, &target_.header, &delta_boxes_);
+    dirty_ = dirty_ || target_sequence_ != before;
+  }
+  subscribeTarget(need_full_ || target_sequence_ == 0);
+  return true;
+}
+
+void DetectorNode::subscribeTarget(bool wanted)
+{
+  if (wanted && !target_sub_)
+    target_sub_ = nh_.subscribe("target_octomap", 1, &DetectorNode::targetCallback, this);
+  else if (!wanted && target_sub_)
+  {
+    target_sub_.shutdown();
+    latest_target_.reset();
+  }
+}
+
 bool DetectorNode::reloadService(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
 {
   regions_xml_ = kNeverRead;  // force a re-read even if the params look unchanged
@@ -179,7 +224,7 @@ void DetectorNode::checkSilence(const ros::WallTimerEvent& /*event*/)
 {
   // A mistyped remap subscribes to a topic nobody publishes and ROS says nothing: say it here.
   std::vector<const ros::Subscriber*> waiting;
-  if (!target_heard_)
+  if (!target_heard_ && !(deltas_ && deltas_->heard()))
     waiting.push_back(&target_sub_);
   if (model_sub_ && !model_heard_)
     waiting.push_back(&model_sub_);
@@ -216,14 +261,19 @@ bool DetectorNode::reloadRegions(std::string* message)
 
 void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
 {
-  if (!dirty_ || (ros::WallTime::now() - last_cycle_start_).toSec() < 1.0 / node_config_.max_rate_hz)
+  if ((ros::WallTime::now() - last_cycle_start_).toSec() < 1.0 / node_config_.max_rate_hz)
     return;
-  if (!decodeLatestTarget())
+  if (deltas_)
+  {
+    if (!advanceTarget())
+      return;
+  }
+  else if (dirty_ && !decodeLatestTarget())
   {
     dirty_ = false;  // a refused map: the tree compared last is unchanged
     return;
   }
-  if (!inputsUsable())
+  if (!dirty_ || !inputsUsable())
     return;
   if (changes_ && changes_->pending(target_.header, target_arrival_))
     return;  // its changes message is on its way: one tick more saves a full comparison
@@ -287,7 +337,7 @@ void DetectorNode::runCycle()
   info.header = target_.header;
   info.regions_mode = regions_mode;
   info.model_id = regions_mode ? node_config_.regions_namespace : model_sub_.getTopic();
-  info.target_id = target_sub_.getTopic();
+  info.target_id = target_topic_;
   info.resolution_m = target_.tree->getResolution();
   info.config = config_;
   inconsistencies_pub_.publish(toMsg(result, info));
@@ -306,6 +356,8 @@ void DetectorNode::runCycle()
 
 DetectionResult DetectorNode::compareOctrees()
 {
+  if (deltas_ && node_config_.incremental)
+    return compareDeltaTarget();
   if (!changes_)
     return detectOctreeChanges(*model_.tree, *target_.tree, config_);
   std::vector<BoundingBox> boxes;
@@ -320,6 +372,23 @@ DetectionResult DetectorNode::compareOctrees()
   mode.data = incremental ? "incremental" : "full";
   compare_mode_pub_.publish(mode);
   ROS_DEBUG("%s comparison over %zu changed boxes", mode.data.c_str(), boxes.size());
+  return result;
+}
+
+DetectionResult DetectorNode::compareDeltaTarget()
+{
+  bool incremental = false;
+  DetectionResult result = delta_boxes_valid_ ?
+                               incremental_.update(*model_.tree, *target_.tree, config_, delta_boxes_, &incremental) :
+                               incremental_.compareAll(*model_.tree, *target_.tree, config_);
+  ROS_DEBUG("%s comparison over %zu changed boxes", incremental ? "incremental" : "full", delta_boxes_.size());
+  delta_boxes_.clear();
+  delta_boxes_valid_ = result.ok();
+  if (!result.ok())
+    incremental_.reset();
+  std_msgs::String mode;
+  mode.data = incremental ? "incremental" : "full";
+  compare_mode_pub_.publish(mode);
   return result;
 }
 

@@ -20,6 +20,7 @@
 #include "scd_core/incremental_detection.h"
 #include "scd_core/regions_io.h"
 #include "changes_feed.h"
+#include "delta_feed.h"
 #include "camera_views.h"
 #include "ros_params.h"
 
@@ -43,6 +44,12 @@ private:
   bool decode(const octomap_compat_msgs::Octomap& msg, const std::string& what, TreeInput* input);
   /// Decodes the map that arrived last, if any; false if it was refused.
   bool decodeLatestTarget();
+  /// ~target_deltas: a full map where one is needed, then the deltas since; false to wait a tick
+  /// for the delta that pairs a full map with its sequence.
+  bool advanceTarget();
+  /// Subscribed to the full target map only while the deltas cannot keep the copy (start, gaps,
+  /// a target without deltas): the builder serialises maps only for subscribers.
+  void subscribeTarget(bool wanted);
   void reconfigure(DetectorConfig& dynamic, uint32_t level);
   bool reloadService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   void checkRegions(const ros::WallTimerEvent& event);
@@ -53,6 +60,8 @@ private:
   void runCycle();
   /// Octree mode: incremental when the changes feed pairs this map with the last, else in full.
   DetectionResult compareOctrees();
+  /// ~target_deltas with ~incremental: near the boxes of the deltas applied since the last cycle.
+  DetectionResult compareDeltaTarget();
   void publishCells();
   void cellsSubscribed(const ros::SingleSubscriberPublisher& subscriber);
   std::string regionsFrame(const std::string& target_frame) const;
@@ -72,7 +81,13 @@ private:
   bool model_heard_ = false, target_heard_ = false;  ///< a message arrived (even a refused one)
   TreeInput model_, target_;
   octomap_compat_msgs::Octomap::ConstPtr latest_target_;  ///< arrived, not decoded yet
-  std::unique_ptr<ChangesFeed> changes_;  ///< octree mode with ~incremental
+  std::unique_ptr<ChangesFeed> changes_;  ///< octree mode with ~incremental, without ~target_deltas
+  std::unique_ptr<DeltaFeed> deltas_;     ///< octree mode with ~target_deltas
+  std::string target_topic_;              ///< resolved, also while unsubscribed
+  std::uint64_t target_sequence_ = 0;     ///< publication the target copy is (0: not known)
+  bool need_full_ = true;                 ///< the deltas cannot advance the copy: a full map is needed
+  std::vector<BoundingBox> delta_boxes_;  ///< changed boxes [m] of the deltas since the last cycle
+  bool delta_boxes_valid_ = false;        ///< false: the copy was replaced since, compare in full
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;
   ros::WallTime last_cycle_start_;  ///< cycles start at most max_rate_hz apart

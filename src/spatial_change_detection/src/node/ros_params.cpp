@@ -101,6 +101,8 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
   pnh.param("fixed_frame", config.fixed_frame, config.fixed_frame);
   pnh.param("incremental", config.incremental, config.incremental);
   pnh.param("changes_topic", config.changes_topic, config.changes_topic);
+  pnh.param("target_deltas", config.target_deltas, config.target_deltas);
+  pnh.param("delta_topic", config.delta_topic, config.delta_topic);
   pnh.param("camera_frame", config.camera_frame, config.camera_frame);
   pnh.param("camera_hfov_deg", config.head_on.hfov_deg, config.head_on.hfov_deg);
   pnh.param("camera_vfov_deg", config.head_on.vfov_deg, config.head_on.vfov_deg);

@@ -40,6 +40,12 @@ struct NodeConfig
   bool incremental = true;
   /// ~changes_topic: scd_msgs/OctomapChanges; "" = octomap_changes beside the target topic.
   std::string changes_topic;
+  /// ~target_deltas: octree mode keeps its own copy of the target map from the builder's
+  /// octomap_delta (same result as decoding each full map), subscribing to the target map only
+  /// to start and after a gap; false = decode every map compared.
+  bool target_deltas = true;
+  /// ~delta_topic: scd_msgs/OctomapDelta; "" = octomap_delta beside the target topic.
+  std::string delta_topic;
   /// ~camera_frame: the live camera's optical frame, looked up in fixed_frame by tf; a missing
   /// cluster is reported only if a camera pose looked at enough of it head-on. "" = no such test.
   std::string camera_frame;

@@ -6,7 +6,9 @@
  * Publishes:   octomap_binary, octomap_full (octomap_compat_msgs/Octomap, latched, ~publish_rate_hz),
  *              occupied_cells_vis_array (visualization_msgs/MarkerArray, while subscribed),
  *              changed_cells (sensor_msgs/PointCloud2, after each cloud, while subscribed),
- *              octomap_changes (scd_msgs/OctomapChanges, latched, with each map: where it changed)
+ *              octomap_changes (scd_msgs/OctomapChanges, latched, with each map: where it changed),
+ *              octomap_delta (scd_msgs/OctomapDelta, latched, with each map while subscribed: the
+ *              changes and the map's nodes there, to keep a copy of the map without full maps)
  * Services:    octomap_binary, octomap_full (octomap_compat_msgs/GetOctomap = octomap_msgs/GetOctomap),
  *              ~save (std_srvs/Trigger; writes rosparam ~save_path, .ot or .bt, only inside ~save_dir),
  *              ~reset (std_srvs/Empty; clears the map),
@@ -28,6 +30,7 @@
 #include <octomap_compat_msgs/BoundingBoxQuery.h>
 #include <octomap_compat_msgs/GetOctomap.h>
 #include <scd_msgs/OctomapChanges.h>
+#include <scd_msgs/OctomapDelta.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -71,8 +74,11 @@ private:
   /** Wall time: the status must keep coming while a bag is paused or time stands still. */
   void onDiagnosticsTimer(const ros::WallTimerEvent&);
   void publishMaps();
-  /** What changed since the last publication, stamped as the map it goes with. */
+  /** What changed since the last publication (and, while subscribed, the delta), stamped as the
+   *  map it goes with. */
   void publishChanges(const ros::Time& stamp);
+  /** The next publication's octomap_changes (counts it). */
+  scd_msgs::OctomapChanges changesMessage(const std::vector<KeyBounds>& boxes, bool all, const ros::Time& stamp);
   /** integrate() with the changed region tracked while a detector listens. */
   /** points_ (and, if not null, the same cloud as a depth frame for integration_scheme projective). */
   IntegrationStats integrateTracked(const octomap::point3d& origin, const DepthFrame* frame = nullptr);
@@ -104,7 +110,8 @@ private:
   octomap::Pointcloud points_;      // reused between clouds
   std::vector<float> depth_;        // likewise: an organised cloud's depth image (projective scheme)
   std::vector<CellChange> changes_;  // likewise
-  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_, octomap_changes_pub_;
+  ros::Publisher binary_pub_, full_pub_, markers_pub_, changes_pub_, diagnostics_pub_, octomap_changes_pub_,
+      delta_pub_;
   ros::ServiceServer save_srv_, reset_srv_, binary_srv_, full_srv_, clear_box_srv_;
   dynamic_reconfigure::Server<OctreeBuilderConfig> reconfigure_;
   ros::Timer publish_timer_;
