@@ -259,6 +259,54 @@ OctreeDelta extractDelta(const OcTree& tree, const std::vector<builder::KeyBound
   return delta;
 }
 
+OctreeDelta DeltaEncoder::extract(const OcTree& tree, const std::vector<builder::KeyBounds>& boxes)
+{
+  OctreeDelta delta;
+  const unsigned tree_depth = tree.getTreeDepth();
+  delta.cell_depth = tree_depth - kDeltaCellLevels;
+  std::set<std::pair<unsigned, std::uint64_t>> pruned_sent;
+  OctreeDelta scratch;
+  for (const std::uint64_t cell : cellsMeeting(boxes, kDeltaCellLevels))
+  {
+    const OcTreeKey key(static_cast<std::uint16_t>((cell >> 32) << kDeltaCellLevels),
+                        static_cast<std::uint16_t>(((cell >> 16) & 0xFFFFu) << kDeltaCellLevels),
+                        static_cast<std::uint16_t>((cell & 0xFFFFu) << kDeltaCellLevels));
+    unsigned depth = 0;
+    const OcTreeNode* node = coveringNode(tree, key, delta.cell_depth, &depth);
+    // Unknown now is unknown since the last full map: only a reset or a box clear (both full)
+    // make known space unknown. So the receivers have nothing there either.
+    if (!node)
+      continue;
+    scratch.log_odds.clear();
+    scratch.child_masks.clear();
+    std::uint32_t count = 0;
+    if (depth < delta.cell_depth)  // a pruned leaf: its depth and value say it all
+    {
+      scratch.log_odds.push_back(node->getLogOdds());
+      scratch.child_masks.push_back(0);
+      count = 1;
+    }
+    else
+      serialise(tree, node, &scratch, &count);
+    Cell& sent = sent_[cell];
+    if (!sent.log_odds.empty() && sent.depth == depth && sent.log_odds == scratch.log_odds &&
+        sent.child_masks == scratch.child_masks)
+      continue;
+    sent.depth = static_cast<std::uint8_t>(depth);
+    sent.log_odds = scratch.log_odds;
+    sent.child_masks = scratch.child_masks;
+    const OcTreeKey at = keyAtDepth(key, depth, tree_depth);
+    if (depth < delta.cell_depth && !pruned_sent.insert({ depth, pack(at[0], at[1], at[2]) }).second)
+      continue;
+    delta.keys.push_back(at);
+    delta.depths.push_back(static_cast<std::uint8_t>(depth));
+    delta.node_counts.push_back(count);
+    delta.log_odds.insert(delta.log_odds.end(), scratch.log_odds.begin(), scratch.log_odds.end());
+    delta.child_masks.insert(delta.child_masks.end(), scratch.child_masks.begin(), scratch.child_masks.end());
+  }
+  return delta;
+}
+
 bool applyDelta(const OctreeDelta& delta, OcTree* tree, std::string* error)
 {
   const std::string problem = validate(delta, *tree);

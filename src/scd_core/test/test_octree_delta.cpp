@@ -59,7 +59,7 @@ scd::DetectionConfig detection()
 
 TEST(OctreeDelta, ReceiverAfterEveryDeltaEqualsTheSendersTree)
 {
-  std::size_t pruned_entries = 0, unknown_entries = 0, publications = 0;
+  std::size_t unknown_entries = 0, publications = 0;
   for (unsigned seed = 1; seed <= 10; ++seed)
   {
     std::mt19937 rng(seed);
@@ -70,26 +70,45 @@ TEST(OctreeDelta, ReceiverAfterEveryDeltaEqualsTheSendersTree)
     sb::FastIntegrator integrator(config);
     auto sender = integrator.makeTree();
     auto receiver = integrator.makeTree();
+    std::unique_ptr<octomap::OcTree> late;  // joins at publication 3 with a full map
     sb::ChangedBoundsTracker tracker(seed % 4 + 1);
+    scd::DeltaEncoder encoder;
+    std::size_t stateless_nodes = 0, encoded_nodes = 0;
     for (int publication = 0; publication < 8; ++publication, ++publications)
     {
       for (int s = 0; s <= publication % 3; ++s)
         scan(&rng, integrator, &tracker, sender.get(), seed % 2 == 0 && publication < 5);
       bool all = true;
-      const scd::OctreeDelta delta = scd::extractDelta(*sender, tracker.take(&all));
+      const std::vector<sb::KeyBounds> boxes = tracker.take(&all);
       ASSERT_FALSE(all);
-      for (std::size_t i = 0; i < delta.keys.size(); ++i)
+      const scd::OctreeDelta full_cells = scd::extractDelta(*sender, boxes);
+      const scd::OctreeDelta delta = encoder.extract(*sender, boxes);
+      stateless_nodes += full_cells.log_odds.size();
+      encoded_nodes += delta.log_odds.size();
+      for (std::size_t i = 0; i < full_cells.keys.size(); ++i)
       {
-        pruned_entries += delta.node_counts[i] > 0 && delta.child_masks[delta.node_counts[i] - 1] == 0 ? 1 : 0;
-        unknown_entries += delta.node_counts[i] == 0 ? 1 : 0;
+        unknown_entries += full_cells.node_counts[i] == 0 ? 1 : 0;
       }
       std::string error, difference;
+      // The stateless delta and the encoder's give the sender's tree, and so does the encoder's
+      // to a receiver that started later from a full map.
+      auto stateless = std::make_unique<octomap::OcTree>(*receiver);
+      ASSERT_TRUE(scd::applyDelta(full_cells, stateless.get(), &error)) << error;
+      ASSERT_TRUE(scd::sameOcTree(*sender, *stateless, &difference)) << "stateless: " << difference;
       ASSERT_TRUE(scd::applyDelta(delta, receiver.get(), &error)) << error;
       ASSERT_TRUE(scd::sameOcTree(*sender, *receiver, &difference))
           << "seed " << seed << " publication " << publication << ": " << difference;
+      if (late)
+      {
+        ASSERT_TRUE(scd::applyDelta(delta, late.get(), &error)) << error;
+        ASSERT_TRUE(scd::sameOcTree(*sender, *late, &difference)) << "late receiver: " << difference;
+      }
+      if (publication == 3)
+        late = std::make_unique<octomap::OcTree>(*sender);
       EXPECT_EQ(receiver->size(), countNodes(*receiver));
       EXPECT_EQ(receiver->size(), sender->size());
     }
+    EXPECT_LT(encoded_nodes, stateless_nodes) << "seed " << seed;  // unchanged cells stayed home
   }
   EXPECT_EQ(publications, 80u);
   EXPECT_GT(unknown_entries, 10u);  // cells the scans never reached

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -42,6 +43,29 @@ constexpr unsigned kDeltaCellLevels = 4;
  * hold (ChangedBoundsTracker's contract), it gives `tree`.
  */
 OctreeDelta extractDelta(const octomap::OcTree& tree, const std::vector<builder::KeyBounds>& boxes);
+
+/**
+ * extractDelta() that leaves out the cells whose nodes are those it sent last: a ray cast
+ * through clamped free space touches every cell of its box, but changes few. Its receivers must
+ * start from a full map published after the last reset() (one whose changes were not a delta).
+ */
+class DeltaEncoder
+{
+public:
+  /// The delta since the previous extract(): the cells of `boxes` that differ from what it sent.
+  OctreeDelta extract(const octomap::OcTree& tree, const std::vector<builder::KeyBounds>& boxes);
+  /// A publication not sent as a delta (a full one): what receivers hold is unknown again.
+  void reset() { sent_.clear(); }
+
+private:
+  struct Cell
+  {
+    std::uint8_t depth = 0;
+    std::vector<float> log_odds;
+    std::vector<std::uint8_t> child_masks;
+  };
+  std::unordered_map<std::uint64_t, Cell> sent_;  ///< by cell: the nodes the receivers hold there
+};
 
 /**
  * Replaces the delta's cells in `tree` with its nodes and updates the inner nodes above them (the
