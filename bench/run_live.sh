@@ -52,6 +52,8 @@ live_pass() {
   shift 2
   rm -f "$out/journal_$name.jsonl"*
   local port=$((20000 + RANDOM % 20000))
+  local load_start
+  load_start=$(cut -d' ' -f1-3 /proc/loadavg)
   export ROS_MASTER_URI=http://localhost:$port
   roscore -p "$port" >"$out/roscore_$name.log" 2>&1 &
   pids=($!)
@@ -74,7 +76,8 @@ live_pass() {
   stop_nodes
   bench/live/report.py --view-added "$out/view_added.json" --view-removed "$out/view_removed.json" \
     --record "$out/record_$name.json" --added-id box_new --added-center 2.2,-0.32,0.45 --removed-id box_b3 \
-    --rate-hz "$detector_hz" --settings "$settings" --out "$out/$name.md" "$@"
+    --rate-hz "$detector_hz" --settings "$settings" --load "$load_start at its start, $(cut -d' ' -f1-3 /proc/loadavg) at its end" \
+    --out "$out/$name.md" "$@"
 }
 stop_nodes() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done

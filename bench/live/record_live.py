@@ -22,12 +22,14 @@ def main():
     p.add_argument("--out", required=True)
     args = p.parse_args(rospy.myargv()[1:])
     rospy.init_node("live_recorder")
-    updates, cycles = [], []
+    updates, cycles, inputs = [], [], []
     rospy.Subscriber("/world_model_updates", String,
                      lambda m: updates.append({"received_s": rospy.get_time(), "doc": json.loads(m.data)}),
                      queue_size=100)
     rospy.Subscriber("/detector/cycle_time_s", Float64,
                      lambda m: cycles.append({"received_s": rospy.get_time(), "cycle_s": m.data}), queue_size=100)
+    # Decoding the target map or applying its deltas, per cycle (detectors before it: none).
+    rospy.Subscriber("/detector/input_time_s", Float64, lambda m: inputs.append(m.data), queue_size=100)
     start = last_tick = time.time()
     clock = 0.0
     while not rospy.is_shutdown() and time.time() - start < args.wall_timeout_s:
@@ -39,7 +41,7 @@ def main():
             break
         time.sleep(0.05)
     with open(args.out, "w") as f:
-        json.dump({"updates": updates, "cycles": cycles, "clock_end_s": rospy.get_time()}, f)
+        json.dump({"updates": updates, "cycles": cycles, "inputs_s": inputs, "clock_end_s": rospy.get_time()}, f)
     print("recorded %d updates, %d cycles" % (len(updates), len(cycles)))
     return 0
 

@@ -45,6 +45,7 @@ def main():
     p.add_argument("--match-m", type=float, default=0.3)
     p.add_argument("--settings", default="")
     p.add_argument("--rate-hz", type=float, default=0.0, help="detector max rate (cycle budget 1/rate)")
+    p.add_argument("--load", default="", help="load averages during the pass (the machine is shared)")
     p.add_argument("--title", default="Live pass: first view to World Model update")
     p.add_argument("--walker-bounds", default="", help="x0,y0,z0,x1,y1,z1 [m] swept by a walking person")
     p.add_argument("--walker-margin-m", type=float, default=0.1)
@@ -73,6 +74,7 @@ def main():
     detected = [u for u in updates if u["doc"].get("event") == "detected"]
     cleared = [u for u in updates if u["doc"].get("event") == "cleared"]
     cycles = [c["cycle_s"] for c in rec["cycles"]]
+    inputs = rec.get("inputs_s", [])
     walker_lines = []
     if a.walker_bounds:
         b = [float(v) for v in a.walker_bounds.split(",")]
@@ -109,7 +111,16 @@ def main():
             1e3 * max(cycles) if cycles else float("nan"),
             ", budget 1/rate %.0f ms" % (1e3 / a.rate_hz) if a.rate_hz > 0 else ""),
         "",
-    ]
+    ] + ([
+        "Target map per cycle (decoding full maps, or applying deltas with `~target_deltas`; "
+        "`~input_time_s`): p50 %.1f ms, p99 %.1f ms, max %.1f ms; with the comparison: p50 %.1f ms, p99 %.1f ms." % (
+            1e3 * percentile(inputs, 50), 1e3 * percentile(inputs, 99), 1e3 * max(inputs),
+            1e3 * percentile([i + c for i, c in zip(inputs, cycles)], 50),
+            1e3 * percentile([i + c for i, c in zip(inputs, cycles)], 99)),
+        "",
+    ] if inputs else []) + ([
+        "Load average (1, 5, 15 min; 2 shared cores): %s." % a.load, "",
+    ] if a.load else [])
     with open(a.out, "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))

@@ -166,6 +166,23 @@ TEST(DeltaCopy, AMalformedDeltaIsRefusedAndTheCopyStays)
   EXPECT_EQ(copy.size(), nodes);
 }
 
+TEST(DeltaCopy, OverlappingChangedBoxesMergeWhereTheUnionCostsNoMore)
+{
+  std::vector<scd::BoundingBox> boxes;
+  // Two successive views: mostly the same space, one box.
+  scd::addChangedBox(scd::BoundingBox::fromMinMax({ { 0, 0, 0 } }, { { 2, 2, 2 } }), &boxes);
+  scd::addChangedBox(scd::BoundingBox::fromMinMax({ { 0.2, 0, 0 } }, { { 2.2, 2, 2 } }), &boxes);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(boxes[0].volume(), 2.2 * 2 * 2);
+  // A thin box across a corner: the union would cost more than both apart.
+  scd::addChangedBox(scd::BoundingBox::fromMinMax({ { 2.1, 1.9, 1.9 } }, { { 5, 2.1, 2.1 } }), &boxes);
+  EXPECT_EQ(boxes.size(), 2u);
+  // A box holding both: they all become it.
+  scd::addChangedBox(scd::BoundingBox::fromMinMax({ { -1, -1, -1 } }, { { 6, 3, 3 } }), &boxes);
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_DOUBLE_EQ(boxes[0].volume(), 7 * 4 * 4);
+}
+
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);

@@ -314,11 +314,15 @@ void OctreeBuilder::publishChanges(const ros::Time& stamp)
   scd_msgs::OctomapDelta delta;
   delta.changes = changesMessage(boxes, all, stamp);
   octomap_changes_pub_.publish(delta.changes);
+  // The encoder leaves out what it sent before; a publication it does not see (nobody listens, or
+  // a full one) may change that, so it forgets, and receivers start from a later full map.
+  if (delta_pub_.getNumSubscribers() == 0 || delta.changes.full)
+    delta_encoder_.reset();
   if (delta_pub_.getNumSubscribers() == 0)
     return;  // extracting the nodes costs a walk over the changed cells
   delta.cell_depth = static_cast<std::uint8_t>(tree_->getTreeDepth() - kDeltaCellLevels);
   if (!delta.changes.full)
-    deltaToMsg(extractDelta(*tree_, boxes), &delta);
+    deltaToMsg(delta_encoder_.extract(*tree_, boxes), &delta);
   delta_pub_.publish(delta);
 }
 

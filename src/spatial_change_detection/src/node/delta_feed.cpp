@@ -1,5 +1,7 @@
 #include "delta_feed.h"
 
+#include <algorithm>
+
 #include <ros/names.h>
 
 #include "scd_core/octree_delta.h"
@@ -21,6 +23,42 @@ std::string deltaTopic(const std::string& param, const std::string& target_topic
   if (!param.empty())
     return param;
   return ros::names::append(ros::names::parentNamespace(target_topic), "octomap_delta");
+}
+
+namespace
+{
+BoundingBox unite(const BoundingBox& a, const BoundingBox& b)
+{
+  const Vec3 lo_a = a.min(), hi_a = a.max(), lo_b = b.min(), hi_b = b.max();
+  Vec3 lo, hi;
+  for (int i = 0; i < 3; ++i)
+  {
+    lo[i] = std::min(lo_a[i], lo_b[i]);
+    hi[i] = std::max(hi_a[i], hi_b[i]);
+  }
+  return BoundingBox::fromMinMax(lo, hi);
+}
+}  // namespace
+
+void addChangedBox(const BoundingBox& box, std::vector<BoundingBox>* boxes)
+{
+  BoundingBox merged = box;
+  for (bool again = true; again;)
+  {
+    again = false;
+    for (auto it = boxes->begin(); it != boxes->end(); ++it)
+    {
+      const BoundingBox u = unite(merged, *it);
+      if (u.volume() <= merged.volume() + it->volume())
+      {
+        merged = u;
+        boxes->erase(it);
+        again = true;  // the bigger box may now take others
+        break;
+      }
+    }
+  }
+  boxes->push_back(merged);
 }
 
 DeltaFeed::DeltaFeed(ros::NodeHandle nh, const std::string& topic)
@@ -80,7 +118,8 @@ bool DeltaFeed::advance(octomap::OcTree* tree, std::uint64_t* sequence, std_msgs
     else if (msgToDelta(d, &delta, &error) && applyDelta(delta, tree, &error))
     {
       for (const scd_msgs::AxisAlignedBox& b : c.boxes)
-        boxes->push_back(BoundingBox::fromMinMax({ { b.min.x, b.min.y, b.min.z } }, { { b.max.x, b.max.y, b.max.z } }));
+        addChangedBox(BoundingBox::fromMinMax({ { b.min.x, b.min.y, b.min.z } }, { { b.max.x, b.max.y, b.max.z } }),
+                      boxes);
       *sequence = c.sequence;
       *header = c.header;
       messages_.erase(messages_.begin());

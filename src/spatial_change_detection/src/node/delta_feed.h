@@ -20,6 +20,14 @@ namespace spatial_change_detection
 /// ~delta_topic's default: octomap_delta beside the target topic, as changesTopic().
 std::string deltaTopic(const std::string& param, const std::string& target_topic);
 
+/**
+ * Adds `box` to `boxes` [m], merged with each box whose union with it costs no more volume than
+ * the two apart: the incremental comparison's cost is the sum of its boxes' volumes, and the boxes
+ * of successive views overlap most of the way (unmerged, a cycle that falls behind compares the
+ * same space once per delta and falls further behind).
+ */
+void addChangedBox(const BoundingBox& box, std::vector<BoundingBox>* boxes);
+
 class DeltaFeed
 {
 public:

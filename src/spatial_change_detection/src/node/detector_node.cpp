@@ -32,6 +32,7 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   inconsistencies_pub_ = pnh_.advertise<scd_msgs::InconsistencyArray>("inconsistencies", 1, true);
   markers_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   cycle_time_pub_ = pnh_.advertise<std_msgs::Float64>("cycle_time_s", 1);
+  input_time_pub_ = pnh_.advertise<std_msgs::Float64>("input_time_s", 1);
   compare_mode_pub_ = pnh_.advertise<std_msgs::String>("compare_mode", 1);
   cells_pub_ = pnh_.advertise<sensor_msgs::PointCloud2>(
       "inconsistent_cells", 1, [this](const ros::SingleSubscriberPublisher& s) { cellsSubscribed(s); },
@@ -160,8 +161,10 @@ bool DetectorNode::decodeLatestTarget()
 {
   if (!latest_target_)
     return true;
+  const ros::WallTime start = ros::WallTime::now();
   const bool ok = decode(*latest_target_, "target", &target_);
   latest_target_.reset();
+  input_s_ += (ros::WallTime::now() - start).toSec();
   return ok;
 }
 
@@ -189,7 +192,9 @@ bool DetectorNode::advanceTarget()
   if (target_.tree && target_sequence_ != 0 && !need_full_)
   {
     const std::uint64_t before = target_sequence_;
+    const ros::WallTime start = ros::WallTime::now();
     need_full_ = !deltas_->advance(target_.tree.get(), &target_sequence_, &target_.header, &delta_boxes_);
+    input_s_ += (ros::WallTime::now() - start).toSec();
     dirty_ = dirty_ || target_sequence_ != before;
   }
   subscribeTarget(need_full_ || target_sequence_ == 0);
@@ -345,6 +350,10 @@ void DetectorNode::runCycle()
   std_msgs::Float64 cycle;
   cycle.data = result.timing.total_s;
   cycle_time_pub_.publish(cycle);
+  std_msgs::Float64 input;
+  input.data = input_s_;
+  input_time_pub_.publish(input);
+  input_s_ = 0.0;
   ROS_DEBUG("detection: %zu clusters in %.4f s", result.clusters.size(), result.timing.total_s);
   last_result_ = std::move(result);
   last_resolution_m_ = info.resolution_m;

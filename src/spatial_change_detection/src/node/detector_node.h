@@ -75,7 +75,7 @@ private:
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<DetectorConfig>> reconfigure_server_;
   ros::Subscriber model_sub_, target_sub_;
-  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_, compare_mode_pub_;
+  ros::Publisher inconsistencies_pub_, markers_pub_, cycle_time_pub_, cells_pub_, compare_mode_pub_, input_time_pub_;
   ros::ServiceServer reload_srv_;
   ros::WallTimer tick_timer_, regions_timer_, silence_timer_;
   bool model_heard_ = false, target_heard_ = false;  ///< a message arrived (even a refused one)
@@ -88,6 +88,7 @@ private:
   bool need_full_ = true;                 ///< the deltas cannot advance the copy: a full map is needed
   std::vector<BoundingBox> delta_boxes_;  ///< changed boxes [m] of the deltas since the last cycle
   bool delta_boxes_valid_ = false;        ///< false: the copy was replaced since, compare in full
+  double input_s_ = 0.0;  ///< [s] wall time decoding target maps / applying deltas since the last cycle
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;
   ros::WallTime last_cycle_start_;  ///< cycles start at most max_rate_hz apart

@@ -45,6 +45,7 @@
 #include "scd_core/builder/changed_bounds.h"
 #include "scd_core/builder/fast_integrator.h"
 #include "scd_core/builder/pose_jump_gate.h"
+#include "scd_core/octree_delta.h"
 
 namespace spatial_change_detection
 {
@@ -124,6 +125,7 @@ private:
   std::string save_dir_;  // ~save is confined here (fixed at start)
   PoseJumpGate jump_gate_;
   ChangedBoundsTracker changed_bounds_;
+  DeltaEncoder delta_encoder_;  // octomap_delta: only the cells that differ from what it sent
   std::uint64_t publications_ = 0;  // octomap_changes' sequence
   ros::Time last_stamp_;
   ros::Time last_publication_;  // clock time of the last publishMaps()
