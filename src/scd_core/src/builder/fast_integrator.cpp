@@ -482,7 +482,9 @@ void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread
     f.list.clear();
   const std::size_t num_rays = scan.buf.rays.size();
   std::atomic<std::size_t> next{ 0 };
-  const auto work = [&](int t) {
+  onThreads(n, [&](int t) {
+    if (t == 0)
+      first_on_thread0();
     while (true)
     {
       const std::size_t first = next.fetch_add(kRaysPerChunk, std::memory_order_relaxed);
@@ -490,14 +492,7 @@ void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread
         return;
       scan.cast(marks, first, std::min(first + kRaysPerChunk, num_rays), &free[t].list);
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < n; ++t)
-    threads.emplace_back(work, t);
-  first_on_thread0();
-  work(0);
-  for (std::thread& t : threads)
-    t.join();
+  });
 }
 
 /** Turns one thread's free voxels (and, for thread 0, the occupied keys) into sorted codes; clears their marks. */

@@ -53,7 +53,7 @@ struct IntegratorConfig
   double resolution_m = 0.05;           ///< leaf edge length [m]
   SensorModelConfig sensor_model;       ///< hit/miss/clamping/max range
   std::optional<AxisBox> crop;          ///< only voxels inside are updated (the searchable space)
-  int num_threads = 2;                  ///< ray-casting threads, 1..16
+  int num_threads = 2;                  ///< threads of every stage of a scan (the same tree for any number), 1..16
   /**
    * [m] >= 0. Free-space carving of each ray ends this far before its endpoint (the endpoint
    * voxel's centre): the ray is cast to the point carve_stop_before_endpoint_m short of it, and
