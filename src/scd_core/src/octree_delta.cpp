@@ -180,13 +180,22 @@ std::vector<OcTreeNode*> pathTo(OcTree* tree, const OcTreeKey& key, unsigned dep
   return path;
 }
 
-void build(OcTree* tree, OcTreeNode* node, const OctreeDelta& d, std::size_t* offset)
+/// Makes node's subtree the pre-order one at *offset, reusing the nodes it has where the structure
+/// is the same: between two views most of a cell's nodes stay, only their values change.
+void update(OcTree* tree, OcTreeNode* node, const OctreeDelta& d, std::size_t* offset)
 {
   node->setLogOdds(d.log_odds[*offset]);
   const std::uint8_t mask = d.child_masks[(*offset)++];
   for (unsigned c = 0; c < 8; ++c)
+  {
+    const bool have = tree->nodeChildExists(node, c);
     if (mask & (1u << c))
-      build(tree, tree->createNodeChild(node, c), d, offset);
+      update(tree, have ? tree->getNodeChild(node, c) : tree->createNodeChild(node, c), d, offset);
+    else if (have)
+      deleteChild(tree, node, c);
+  }
+  if (mask == 0)
+    clearChildren(tree, node);  // a leaf now: no child array, as octomap's pruning leaves one
 }
 
 /// Inner nodes above the changed one: childless ones go (octomap's deleteNode does the same),
@@ -216,16 +225,16 @@ void applyEntry(OcTree* tree, const OctreeDelta& d, std::size_t i, std::size_t* 
   if (path.empty())
     return;  // unknown in both
   OcTreeNode* node = path.back();
-  clearChildren(tree, node);
   if (known)
   {
-    build(tree, node, d, offset);
+    update(tree, node, d, offset);
     path.pop_back();  // it holds its own value
     for (std::size_t k = path.size(); k-- > 0;)
       path[k]->updateOccupancyChildren();
     return;
   }
   // validate(): an unknown entry is a cell, never the root
+  clearChildren(tree, node);
   deleteChild(tree, path[path.size() - 2], octomap::computeChildIdx(d.keys[i], tree->getTreeDepth() - depth));
   path.pop_back();
   path.push_back(nullptr);  // updateAncestors starts above it
