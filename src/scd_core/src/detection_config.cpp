@@ -67,6 +67,10 @@ std::string DetectionConfig::validate() const
     return "free_max_probability must be in [0, 1], got " + std::to_string(free_max_probability);
   if (!isRatio(occupied_min_probability))
     return "occupied_min_probability must be in [0, 1], got " + std::to_string(occupied_min_probability);
+  if (!isRatio(exceeding_firm_free_min_fraction))
+    return "exceeding_firm_free_min_fraction must be in [0, 1], got " + std::to_string(exceeding_firm_free_min_fraction);
+  if (!(model_firm_free_max_probability > 0.0 && model_firm_free_max_probability < 0.5))
+    return "model_firm_free_max_probability must be in (0, 0.5), got " + std::to_string(model_firm_free_max_probability);
   if (!std::isfinite(registration_max_shift_m) || registration_max_shift_m < 0.0)
     return "registration_max_shift_m must be finite and >= 0, got " + std::to_string(registration_max_shift_m);
   for (const Vec3& v : viewpoints_m)
@@ -87,7 +91,12 @@ bool DetectionConfig::profile(const std::string& name, DetectionConfig* config)
   config->algorithm = algorithm;  // how to compute, not what: kept
   config->num_threads = num_threads;
   if (name == "fixed-camera")
+  {
     config->tolerance_m = 0.0;  // nothing moved but the objects: every shifted surface is real
+    // A fixed camera's model may be one view (no firm free space); grazed space is what the
+    // line-of-sight test (viewpoints_m) handles there.
+    config->exceeding_firm_free_min_fraction = 0.0;
+  }
   return true;
 }
 
@@ -104,6 +113,7 @@ DetectionConfig DetectionConfig::spec()
   config.free_max_probability = 1.0;
   config.occupied_min_probability = 0.0;
   config.registration_max_shift_m = 0.0;
+  config.exceeding_firm_free_min_fraction = 0.0;
   config.extent_center = false;
   return config;
 }

@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "clusters.h"
+#include "firm_free.h"
 #include "scd_core/algorithm.h"
 #include "scd_core/detection_config.h"
 
@@ -42,9 +44,10 @@ inline int toleranceVoxels(double tolerance_m, double resolution)
 }
 
 /**
- * Clusters the exceeding, then the missing cells (clusterAndFilter) and appends them to out; with
- * extent_center, sets each new cluster's centre from the trees (an exceeding cluster stands in
- * the target, a missing one in the model).
+ * Clusters the exceeding, then the missing cells (clusterAndFilter) and appends them to out; drops
+ * the exceeding clusters where the model's free claim is weak (exceeding_firm_free_min_fraction);
+ * with extent_center, sets each new cluster's centre from the trees (an exceeding cluster stands
+ * in the target, a missing one in the model).
  */
 template <class Tree>
 void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cell>& exceeding,
@@ -53,7 +56,11 @@ void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cel
 {
   const double resolution = target.getResolution();
   const std::size_t first = out->size();
-  clusterAndFilter(algorithm, Kind::Exceeding, exceeding, resolution, config, out);
+  std::vector<Cluster> found;
+  clusterAndFilter(algorithm, Kind::Exceeding, exceeding, resolution, config, &found);
+  dropWeaklyFreeExceedingIn(&found, model, config.model_firm_free_max_probability,
+                            config.exceeding_firm_free_min_fraction);
+  out->insert(out->end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
   const std::size_t first_missing = out->size();
   clusterAndFilter(algorithm, Kind::Missing, missing, resolution, config, out);
   if (!config.extent_center)

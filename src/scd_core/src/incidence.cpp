@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "firm_free.h"
 #include "scd_core/visibility.h"
 
 namespace spatial_change_detection
@@ -151,43 +152,10 @@ std::size_t dropGrazedMissing(std::vector<Cluster>* clusters, const octomap::OcT
   return before - clusters->size();
 }
 
-namespace
-{
-/// Volume of `cell` [m^3] covered by model leaves whose log-odds is <= firm_max (free, firmly).
-double firmlyFreeVolume(const Cell& cell, const octomap::OcTree& model, double resolution, float firm_max)
-{
-  const BoundingBox box = cell.box(resolution);
-  const double cell_volume = box.volume();
-  double firm = 0.0;
-  forEachLeaf(model, &box, [&](const Cell& leaf) {
-    if (!leaf.occupied && leaf.log_odds <= firm_max)
-      firm += std::min(cell_volume, leaf.box(resolution).volume());  // a bigger leaf covers the cell
-  });
-  return std::min(firm, cell_volume);
-}
-}  // namespace
-
 std::size_t dropWeaklyFreeExceeding(std::vector<Cluster>* clusters, const octomap::OcTree& model,
                                     double firm_free_max_probability, double min_fraction)
 {
-  if (!(min_fraction > 0.0))
-    return 0;
-  const double resolution = model.getResolution();
-  const float firm_max = EvidenceRule::fromProbabilities(firm_free_max_probability, 0.0).free_max_log_odds;
-  const std::size_t before = clusters->size();
-  auto weak = [&](const Cluster& cluster) {
-    if (cluster.kind != Kind::Exceeding || cluster.cells.empty())
-      return false;
-    double firm = 0.0, total = 0.0;
-    for (const Cell& cell : cluster.cells)
-    {
-      firm += firmlyFreeVolume(cell, model, resolution, firm_max);
-      total += cell.box(resolution).volume();
-    }
-    return firm < min_fraction * total;
-  };
-  clusters->erase(std::remove_if(clusters->begin(), clusters->end(), weak), clusters->end());
-  return before - clusters->size();
+  return dropWeaklyFreeExceedingIn(clusters, model, firm_free_max_probability, min_fraction);
 }
 
 }  // namespace spatial_change_detection

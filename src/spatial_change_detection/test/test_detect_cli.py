@@ -171,3 +171,35 @@ def test_compact_and_liboctomap_trees_give_the_same_report(tmp_path, moved_box):
     assert reports["compact"]["clusters"] == reports["octomap"]["clusters"]
     bad = run("--model", moved_box[0], "--target", moved_box[1], "--trees", "pointer", "--json", tmp_path / "x.json")
     assert bad.returncode == 2 and "--trees needs compact or octomap" in bad.stderr
+
+
+# The detect JSON's name of each detector.yaml parameter both the CLI and the node take.
+CLI_JSON_NAMES = {"exceeding_ratio": "exceeding_ratio", "missing_ratio": "missing_ratio",
+                  "volume_threshold_m3": "volume_threshold", "min_extent_m": "min_extent",
+                  "min_width_m": "min_width", "min_cells": "min_cells", "tolerance_m": "tolerance",
+                  "free_max_probability": "free_max_probability",
+                  "occupied_min_probability": "occupied_min_probability",
+                  "registration_max_shift_m": "registration_max_shift",
+                  "exceeding_firm_free_min_fraction": "exceeding_firm_free_min_fraction",
+                  "model_firm_free_max_probability": "model_firm_free_max_probability"}
+
+
+def yaml_values(*names):
+    import yaml
+    values = {}
+    for name in names:
+        with open(os.path.join(os.path.dirname(__file__), "..", "..", "..", "config", name)) as f:
+            values.update(yaml.safe_load(f))
+    return values
+
+
+@pytest.mark.parametrize("profile,files", [("robot", ("detector.yaml",)),
+                                           ("fixed-camera", ("detector.yaml", "detector_fixed_camera.yaml"))])
+def test_cli_profiles_carry_the_node_yaml_defaults(tmp_path, moved_box, profile, files):
+    out = tmp_path / "out.json"
+    result = run("--model", moved_box[0], "--target", moved_box[1], "--profile", profile, "--json", out)
+    assert result.returncode == 0, result.stderr
+    report = json.loads(out.read_text())
+    node = yaml_values(*files)
+    for param, key in CLI_JSON_NAMES.items():
+        assert report[key] == pytest.approx(node[param]), param

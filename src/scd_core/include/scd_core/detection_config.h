@@ -70,6 +70,14 @@ struct DetectionConfig
    * as unreliable (the target is then used as it is) [m], >= 0. 0 = no registration (SPEC).
    */
   double registration_max_shift_m = 0.0;
+  /// Octree mode: an exceeding cluster is kept only if at least this fraction of its volume is
+  /// firmly free in the model (probability <= model_firm_free_max_probability): rays that only
+  /// grazed a surface (a shelf's end face seen edge-on) leave a free claim barely below 0.5 that
+  /// a later recording contradicts. A model of one view has no firm free space (one miss: 0.40),
+  /// so the fixed-camera profile turns it off. [0..1]; 0 = off (SPEC).
+  double exceeding_firm_free_min_fraction = 0.5;
+  /// Firmly free: model occupancy probability <= this (0.2: 4+ net misses at liboctomap's 0.4). (0, 0.5)
+  double model_firm_free_max_probability = 0.2;
   /**
    * Which centre a cluster reports. false (SPEC): the volume-weighted mean of its cells. true:
    * the centre of the object's estimated extent: per axis the middle between the outermost cells

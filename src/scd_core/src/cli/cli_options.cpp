@@ -31,6 +31,8 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--free-max-probability", &o->config.free_max_probability },
     { "--occupied-min-probability", &o->config.occupied_min_probability },
     { "--registration-max-shift", &o->config.registration_max_shift_m },
+    { "--exceeding-firm-free-min-fraction", &o->config.exceeding_firm_free_min_fraction },
+    { "--model-firm-free-max-probability", &o->config.model_firm_free_max_probability },
     { "--min-extent", &o->config.min_extent_m },
     { "--min-width", &o->config.min_width_m },
   };
@@ -187,6 +189,7 @@ std::string cliUsage()
          "              [--min-extent 0.05] [--min-width 0.04] [--min-cells 10] [--volume-threshold 0]\n"
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
+         "              [--exceeding-firm-free-min-fraction 0.5] [--model-firm-free-max-probability 0.2]\n"
          "              [--viewpoint X,Y,Z ...]\n"
          "              [--center extent|cells] [--algorithm fast|thesis] [--threads 2] [--repeat 1]\n"
          "              [--trees compact|octomap] [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
@@ -195,7 +198,9 @@ std::string cliUsage()
          "volume, off by default); --min-extent (largest side), --min-width (second-largest side) in m and\n"
          "--min-cells (the object-sized filter); --tolerance in m.\n"
          "--profile robot (default: recordings from a moving robot, tolerance 0.04) or fixed-camera (one\n"
-         "static camera pose for both recordings: tolerance 0).\n"
+         "static camera pose for both recordings: tolerance 0, no firm-free test).\n"
+         "--exceeding-firm-free-min-fraction: an exceeding cluster needs this fraction of its volume firmly free in\n"
+         "the model (probability <= --model-firm-free-max-probability), not only grazed by rays; 0 = off.\n"
          "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins,\n"
          "ratios 0, no registration, cell-mean centres); --registration-max-shift in m (0 = none);\n"
          "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"

@@ -114,6 +114,8 @@ void DetectorNode::reconfigure(DetectorConfig& dynamic, uint32_t /*level*/)
 {
   DetectionConfig candidate = toDetectionConfig(dynamic);
   candidate.viewpoints_m = node_config_.viewpoints_m;
+  candidate.exceeding_firm_free_min_fraction = node_config_.exceeding_firm_free_min_fraction;
+  candidate.model_firm_free_max_probability = node_config_.model_firm_free_max_probability;
   const std::string error = candidate.validate();
   if (!error.empty())
   {
@@ -330,13 +332,6 @@ void DetectorNode::runCycle()
                           EvidenceRule::fromProbabilities(config_.free_max_probability, config_.occupied_min_probability),
                           config_.min_cells);
     ROS_DEBUG("%zu missing clusters only grazed by %zu camera views", dropped, camera_views_->views().size());
-  }
-  if (!regions_mode)
-  {
-    const std::size_t weak = dropWeaklyFreeExceeding(&result.clusters, *model_.tree,
-                                                     node_config_.model_firm_free_max_probability,
-                                                     node_config_.exceeding_firm_free_min_fraction);
-    ROS_DEBUG("%zu exceeding clusters where the model's free claim is weak", weak);
   }
   CycleInfo info;
   info.header = target_.header;

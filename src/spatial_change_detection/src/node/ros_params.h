@@ -52,7 +52,7 @@ struct NodeConfig
   /// ~camera_hfov_deg, ~camera_vfov_deg, ~camera_max_range_m, ~head_on_max_incidence_deg.
   HeadOnConfig head_on;
   /// ~exceeding_firm_free_min_fraction: octree mode, an exceeding cluster is reported only if at
-  /// least this fraction of its volume is firmly free in the model (dropWeaklyFreeExceeding);
+  /// least this fraction of its volume is firmly free in the model (DetectionConfig's field of that name);
   /// 0 = no such test. ~model_firm_free_max_probability: firmly free = probability <= this.
   double exceeding_firm_free_min_fraction = 0.5;
   double model_firm_free_max_probability = 0.2;
