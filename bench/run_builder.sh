@@ -34,7 +34,7 @@ fi
 # Per-stage medians of ours, so the results say where a frame's time goes (issue 13's profile).
 {
   printf '\n## Where the time goes: ours per stage, 640x480 @ 2 cm, median of %s frames\n\n' "${PROFILE_FRAMES:-20}"
-  printf 'prepare = points to keys and endpoint dedup; cast = ray walks marking free voxels; sort = free voxels to Morton-ordered update codes; update = the one batched tree descent. Projective (the frames as depth images): prepare = pixels to keys and sorted occupied codes; cast = the projection pass (depth pyramid, dilated images, node walk, brick tests); sort = merging free and occupied codes.\n\n'
+  printf 'prepare = points to keys and endpoint dedup; cast = ray walks marking free voxels; sort = free voxels to Morton-ordered update codes (the grid read-out); update = the one batched tree descent. Every stage runs on the given threads. CPU = CPU time of the process in the stage, all threads (wall above CPU: waits for a core; CPU above wall: both threads at work). Projective (the frames as depth images): prepare = pixels to keys and sorted occupied codes; cast = the projection pass (depth pyramid, dilated images, node walk, brick tests); sort = merging free and occupied codes.\n\n'
   for scheme in ray_cast projective; do
     for scene in rack aisle; do
       for threads in 2 1; do
