@@ -24,7 +24,7 @@ searchable_space:
   max: []                     # [m] [x, y, z] upper corner in frame_id
 
 # --- integration ---------------------------------------------------------------------------------
-num_threads: 2                # ray-casting threads, 1..16
+num_threads: 2                # integration threads, 1..16 (keys, ray casts, read-out and tree update; same tree for any)
 # ray_cast: the same tree as liboctomap's insertPointCloud(discretize = true). projective: organised
 # clouds (depth_image_proc) are integrated as depth images, one projection per voxel of the view
 # (not bit-identical; IoU and ms per frame in bench/results/builder.md); unorganised clouds are ray cast.
