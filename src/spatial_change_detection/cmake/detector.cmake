@@ -3,7 +3,7 @@
 
 # octomap_compat_msgs::Octomap <-> liboctomap trees, scd_msgs::OctomapDelta <-> OctreeDelta (used by the
 # detector and the octree builder).
-add_library(scd_ros_conversions src/octomap_conversions.cpp src/delta_conversions.cpp)
+add_library(scd_ros_conversions src/delta_conversions.cpp src/octomap_conversions.cpp)
 add_dependencies(scd_ros_conversions ${catkin_EXPORTED_TARGETS})
 target_link_libraries(scd_ros_conversions ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES})
 

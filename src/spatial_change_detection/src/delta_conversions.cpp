@@ -1,5 +1,7 @@
 #include "spatial_change_detection/delta_conversions.h"
 
+#include <cstdint>
+
 namespace spatial_change_detection
 {
 void deltaToMsg(const OctreeDelta& delta, scd_msgs::OctomapDelta* msg)

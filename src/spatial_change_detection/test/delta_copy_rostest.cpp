@@ -2,6 +2,8 @@
 // octree_builder_node's octomap_delta by the detector's own DeltaFeed, equals the builder's
 // octomap_full of the same publication node for node, after every delta; a malformed delta is
 // refused and the copy stays.
+#include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
