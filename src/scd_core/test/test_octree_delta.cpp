@@ -164,7 +164,7 @@ TEST(OctreeDelta, DetectionsOnTheReceiverEqualTheSenders)
     ASSERT_TRUE(scd::applyDelta(scd::extractDelta(*sender, tracker.take(&all)), receiver.get(), &error)) << error;
     const scd::DetectionResult full = scd::detectOctreeChanges(*model, *sender, detection());
     const scd::DetectionResult delta = scd::detectOctreeChanges(*model, *receiver, detection());
-    ASSERT_TRUE(full.ok() && delta.ok());
+    ASSERT_TRUE(full.ok() && delta.ok()) << full.error << " | " << delta.error;
     ASSERT_FALSE(full.clusters.empty());
     ASSERT_EQ(full.clusters.size(), delta.clusters.size());
     for (std::size_t i = 0; i < full.clusters.size(); ++i)
