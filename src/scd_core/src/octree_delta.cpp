@@ -240,6 +240,14 @@ void applyEntry(OcTree* tree, const OctreeDelta& d, std::size_t i, std::size_t* 
   path.push_back(nullptr);  // updateAncestors starts above it
   updateAncestors(tree, d.keys[i], &path);
 }
+/// The key of a delta cell's first leaf (cellsMeeting packs cells as x << 32 | y << 16 | z, in
+/// cell units).
+OcTreeKey firstLeafOf(std::uint64_t cell)
+{
+  return OcTreeKey(static_cast<std::uint16_t>((cell >> 32) << kDeltaCellLevels),
+                   static_cast<std::uint16_t>(((cell >> 16) & 0xFFFFu) << kDeltaCellLevels),
+                   static_cast<std::uint16_t>((cell & 0xFFFFu) << kDeltaCellLevels));
+}
 }  // namespace
 
 OctreeDelta extractDelta(const OcTree& tree, const std::vector<builder::KeyBounds>& boxes)
@@ -250,9 +258,7 @@ OctreeDelta extractDelta(const OcTree& tree, const std::vector<builder::KeyBound
   std::set<std::pair<unsigned, std::uint64_t>> pruned_sent;  // a pruned leaf holds many cells
   for (const std::uint64_t cell : cellsMeeting(boxes, kDeltaCellLevels))
   {
-    const OcTreeKey key(static_cast<std::uint16_t>((cell >> 32) << kDeltaCellLevels),
-                        static_cast<std::uint16_t>(((cell >> 16) & 0xFFFFu) << kDeltaCellLevels),
-                        static_cast<std::uint16_t>((cell & 0xFFFFu) << kDeltaCellLevels));
+    const OcTreeKey key = firstLeafOf(cell);
     unsigned depth = 0;
     const OcTreeNode* node = coveringNode(tree, key, delta.cell_depth, &depth);
     const OcTreeKey at = keyAtDepth(key, node ? depth : delta.cell_depth, tree_depth);
@@ -277,9 +283,7 @@ OctreeDelta DeltaEncoder::extract(const OcTree& tree, const std::vector<builder:
   OctreeDelta scratch;
   for (const std::uint64_t cell : cellsMeeting(boxes, kDeltaCellLevels))
   {
-    const OcTreeKey key(static_cast<std::uint16_t>((cell >> 32) << kDeltaCellLevels),
-                        static_cast<std::uint16_t>(((cell >> 16) & 0xFFFFu) << kDeltaCellLevels),
-                        static_cast<std::uint16_t>((cell & 0xFFFFu) << kDeltaCellLevels));
+    const OcTreeKey key = firstLeafOf(cell);
     unsigned depth = 0;
     const OcTreeNode* node = coveringNode(tree, key, delta.cell_depth, &depth);
     // Unknown now is unknown since the last full map: only a reset or a box clear (both full)
