@@ -5,7 +5,7 @@
 
 # --- Input --------------------------------------------------------------------------------------
 mode: octree                 # "octree": model_octomap vs target_octomap; "regions": regions vs target_octomap
-max_rate_hz: 2.0             # at most this many detection cycles per second (> 0); a cycle runs when inputs or settings change
+max_rate_hz: 2.0             # at most this many detection cycles per second on average (> 0); a cycle runs when inputs or settings change
 input_timeout_s: 5.0         # [s] warn every this long, naming the topic, while model or target topic has sent no map yet (> 0)
 incremental: true            # octree mode: re-compare only where the builder's octomap_changes say the target changed (the
                              #       same result as a full comparison); false = every cycle compares the whole map

@@ -37,6 +37,8 @@ install(DIRECTORY include/${PROJECT_NAME}/
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(scd_test_octomap_conversions test/test_octomap_conversions.cpp)
   target_link_libraries(scd_test_octomap_conversions scd_ros_conversions GTest::gtest_main)
+  catkin_add_gtest(scd_test_cycle_pacer test/test_cycle_pacer.cpp)
+  target_link_libraries(scd_test_cycle_pacer GTest::gtest_main)
 
   find_package(rostest REQUIRED)
   add_rostest(test/detector_octree.test DEPENDENCIES detector_node)

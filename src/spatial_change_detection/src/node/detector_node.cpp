@@ -268,7 +268,7 @@ bool DetectorNode::reloadRegions(std::string* message)
 
 void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
 {
-  if ((ros::WallTime::now() - last_cycle_start_).toSec() < 1.0 / node_config_.max_rate_hz)
+  if (!pacer_.mayStart(ros::WallTime::now().toSec(), node_config_.max_rate_hz))
     return;
   if (deltas_)
   {
@@ -285,7 +285,7 @@ void DetectorNode::tick(const ros::WallTimerEvent& /*event*/)
   if (changes_ && changes_->pending(target_.header, target_arrival_))
     return;  // its changes message is on its way: one tick more saves a full comparison
   dirty_ = false;
-  last_cycle_start_ = ros::WallTime::now();
+  pacer_.start(ros::WallTime::now().toSec(), node_config_.max_rate_hz);
   runCycle();
 }
 

@@ -22,6 +22,7 @@
 #include "changes_feed.h"
 #include "delta_feed.h"
 #include "camera_views.h"
+#include "cycle_pacer.h"
 #include "ros_params.h"
 
 namespace spatial_change_detection
@@ -91,7 +92,7 @@ private:
   double input_s_ = 0.0;  ///< [s] wall time decoding target maps / applying deltas since the last cycle
   IncrementalDetector incremental_;
   ros::WallTime target_arrival_;
-  ros::WallTime last_cycle_start_;  ///< cycles start at most max_rate_hz apart
+  CyclePacer pacer_;  ///< at most max_rate_hz cycles per second on average
   RegionSet regions_;
   std::unique_ptr<CameraViewTracker> camera_views_;  ///< set when ~camera_frame names one
   std::string regions_xml_;        ///< last seen regions params, to notice changes
