@@ -48,6 +48,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/detector_silence.test DEPENDENCIES detector_node)
   add_rostest(test/detector_head_on.test DEPENDENCIES detector_node)
   add_rostest(test/detector_fixed_camera.test DEPENDENCIES detector_node)
+  add_rostest(test/detector_paced.test DEPENDENCIES detector_node)
   add_rostest(test/detector_incremental.test DEPENDENCIES detector_node octree_builder_node)
   # The detector's copy of the target map from the builder's deltas equals its full maps.
   add_rostest_gtest(scd_rostest_delta_copy test/delta_copy.test test/delta_copy_rostest.cpp src/node/delta_feed.cpp)
