@@ -17,5 +17,8 @@
   <exec_depend>python3-scipy</exec_depend>
 
   <test_depend>python3-hypothesis</test_depend>
+  <!-- scd_common.testing.roscore starts a private master for the roscore-restart tests -->
+  <test_depend>roslib</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
