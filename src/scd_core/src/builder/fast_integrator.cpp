@@ -17,6 +17,7 @@
 #include "point_key.h"
 #include "projective_pass.h"
 #include "ray_caster.h"
+#include "ray_lanes.h"
 #include "stage_clock.h"
 #include "thread_team.h"
 #include "voxel_marks.h"
@@ -429,6 +430,22 @@ struct Scan
         marker.markFree(i);
     };
     const std::vector<Ray>& rays = buf.rays;
+    if constexpr (!list)
+    {
+      // No output to size: the rays walk side by side (ray_lanes.h).
+      const auto begin = [&](std::size_t r, RayWalk* w) {
+        const Ray& ray = rays[r];
+        const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
+        const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, grid, w);
+        if (start == kNoVoxel)
+          return false;
+        visit(w->index);
+        return start == kMoreVoxels;
+      };
+      walkRays(first, last, begin, marker);
+      free_indices->resize(used);
+      return;
+    }
     for (std::size_t r = first; r < last; ++r)
     {
       const Ray& ray = rays[r];
