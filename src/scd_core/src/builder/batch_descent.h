@@ -52,6 +52,8 @@ public:
       return leaf(node, created, b, e);
     if (abortsEarly(node, created, b, e))
       return false;
+    if ((created || !model_.nodeHasChildren(node)) && updatesAllAlike(depth, b, e))
+      return leaf(node, created, b, e);
     bool changed = false;
     forEachChild(node, depth, created, b, e, [](const std::uint64_t* p) { return *p; },
                  [&](octomap::OcTreeNode* child, bool child_created, const std::uint64_t* p, const std::uint64_t* q) {
@@ -119,6 +121,25 @@ public:
   }
 
 private:
+  /**
+   * Whether [b, e) updates every voxel below a node at depth, all hit or all miss. For a new node
+   * or a pruned leaf the sequential calls would then make (or expand to) children that all end
+   * at the same value and are pruned back into the node, which ends as one leaf updated once:
+   * leaf() on it gives that tree without making and deleting the children (a scan's free space
+   * fills whole blocks).
+   */
+  static bool updatesAllAlike(unsigned depth, const std::uint64_t* b, const std::uint64_t* e)
+  {
+    if (std::size_t(e - b) != std::size_t(1) << (3 * (descent_detail::kTreeDepth - depth)))
+      return false;
+    const std::uint64_t hit = *b & 1;
+    for (const std::uint64_t* p = b + 1; p != e; ++p)
+      if ((*p & 1) != hit)
+        return false;
+    return true;
+  }
+
+  /** Updates a leaf (or, see updatesAllAlike, a node standing for all voxels of [b, e)) with *b's kind. */
   bool leaf(octomap::OcTreeNode* node, bool created, const std::uint64_t* b, const std::uint64_t* e)
   {
     const bool hit = (*b & 1) != 0;
@@ -130,7 +151,8 @@ private:
     {
       const bool is_occupied = node->getLogOdds() >= occupied_;
       if (created || was_occupied != is_occupied)
-        changes_->push_back({ keyOfCode(*b), is_occupied });
+        for (const std::uint64_t* p = b; p != e; ++p)
+          changes_->push_back({ keyOfCode(*p), is_occupied });
     }
     return true;
   }
