@@ -173,6 +173,7 @@ struct Scan
   KeyBox crop;
   bool crop_enabled;
   ScanBuffers& buf;
+  bool clip = true;                 // rays need clipToBox (see beginRay)
   std::size_t endpoint_voxels = 0;  // distinct endpoint voxels (incl. those too close to carve)
   unsigned slab_classes = 1;        // near keys' classes (slabClass): a power of two <= threads
 
@@ -436,7 +437,7 @@ struct Scan
       const auto begin = [&](std::size_t r, RayWalk* w) {
         const Ray& ray = rays[r];
         const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
-        const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, grid, w);
+        const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, clip, grid, w);
         if (start == kNoVoxel)
           return false;
         visit(w->index);
@@ -451,7 +452,7 @@ struct Scan
       const Ray& ray = rays[r];
       RayWalk w;
       const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
-      const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, grid, &w);
+      const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, clip, grid, &w);
       if (start == kNoVoxel)
         continue;
       // Room for every voxel the ray can cross: one per key step on each axis (and one more per
@@ -716,6 +717,11 @@ IntegrationStats FastIntegrator::integrate(const octomap::Pointcloud& points_wor
     lo[i] = lo[i] > 0 ? lo[i] - 1 : 0;
     hi[i] = hi[i] < 0xffff ? hi[i] + 1 : 0xffff;
   }
+  // Uncropped, the box is the whole key space: rays whose voxels stay a few keys inside it lie
+  // inside its faces by far more than any rounding.
+  scan.clip = scan.crop_enabled;
+  for (unsigned i = 0; i < 3; ++i)
+    scan.clip = scan.clip || lo[i] < 4 || hi[i] > 0xffff - 4;
   if (grid_->reset(lo, hi, kMaxGridCells))
     runScan(scan, *grid_, config_.num_threads, &stats, &t);
   else

@@ -99,7 +99,9 @@ struct RayWalk
  * voxel the segment crosses, without the end voxel), skipping the part before the box in O(1)
  * (same voxels up to floating-point ties at voxel corners). w->index is the first voxel. Voxels
  * are not tested against the box here: ties at its faces can give a voxel just outside, which the
- * caller drops when it turns indices back into keys.
+ * caller drops when it turns indices back into keys. clip = false: the caller knows the segment
+ * lies inside the box with room to spare (clipToBox would give [0, length]), and its divisions
+ * are saved.
  * @return kNoVoxel, kFirstVoxelOnly, or kMoreVoxels (then *w is ready for stepWalk)
  */
 enum RayStart
@@ -111,15 +113,15 @@ enum RayStart
 inline RayStart beginRay(const octomap::OcTree& tree, const octomap::point3d& origin,
                          const octomap::OcTreeKey& key_origin, const octomap::point3d& end,
                          const octomap::OcTreeKey& key_end, std::int64_t end_index, const KeyBox& box,
-                         const GridStrides& grid, RayWalk* w)
+                         bool clip, const GridStrides& grid, RayWalk* w)
 {
   if (key_origin == key_end)
     return kNoVoxel;
   octomap::point3d direction = end - origin;
   const float length = float(direction.norm());
   direction /= length;
-  double t_enter = 0., t_exit = 0.;
-  if (!clipToBox(box, origin, direction, length, &t_enter, &t_exit))
+  double t_enter = 0., t_exit = length;
+  if (clip && !clipToBox(box, origin, direction, length, &t_enter, &t_exit))
     return kNoVoxel;
 
   const double resolution = tree.getResolution();
