@@ -69,6 +69,7 @@ add_library(scd_builder
   src/builder/parallel_update.cpp
   src/builder/projective_pass.cpp
   src/builder/searchable_space.cpp
+  src/builder/thread_team.cpp
   src/builder/yaml_param_source.cpp
 )
 target_link_libraries(scd_builder ${PROJECT_NAME} ${OCTOMAP_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)

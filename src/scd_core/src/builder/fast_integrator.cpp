@@ -484,12 +484,22 @@ struct Scan
   }
 };
 
+/** A block of rays' next chunk, alone on its cache line (the threads take chunks from it). */
+struct alignas(64) ChunkCursor
+{
+  std::atomic<std::size_t> next;
+  std::size_t end;
+};
+
 /**
- * Rays on n threads (n - 1 spawned, one is the caller); each thread deduplicates via the marks.
+ * Rays on n threads (n - 1 helpers, one is the caller); each thread deduplicates via the marks.
  * Threads take chunks of kRaysPerChunk consecutive rays (rays are in image order: a few image
  * rows), so neighbouring rays, which cross mostly the same voxels, are cast by the same thread and
- * the threads rarely write the same cache lines of the marks (interleaved rays did, all the time);
- * taking chunks as they go balances long and short rays.
+ * the threads rarely write the same cache lines of the marks (interleaved rays did, all the time).
+ * Thread t starts on block t of n blocks of chunks, as far from the other threads' images rows
+ * as can be (chunks taken in turn from one list put the threads on neighbouring rows, whose new
+ * marks share cache lines); a thread done with its block takes chunks from the next blocks,
+ * which balances long and short rays and a thread that waits for a core.
  */
 template <class Marks, class First>
 void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread0)
@@ -499,16 +509,22 @@ void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread
   for (auto& f : free)
     f.list.clear();
   const std::size_t num_rays = scan.buf.rays.size();
-  std::atomic<std::size_t> next{ 0 };
+  const std::size_t chunks = (num_rays + kRaysPerChunk - 1) / kRaysPerChunk;
+  std::vector<ChunkCursor> blocks(static_cast<std::size_t>(n));
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    blocks[b].next.store(chunks * b / blocks.size(), std::memory_order_relaxed);
+    blocks[b].end = chunks * (b + 1) / blocks.size();
+  }
   onThreads(n, [&](int t) {
     if (t == 0)
       first_on_thread0();
-    while (true)
+    for (std::size_t k = 0; k < blocks.size(); ++k)
     {
-      const std::size_t first = next.fetch_add(kRaysPerChunk, std::memory_order_relaxed);
-      if (first >= num_rays)
-        return;
-      scan.cast(marks, first, std::min(first + kRaysPerChunk, num_rays), &free[t].list);
+      ChunkCursor& block = blocks[(std::size_t(t) + k) % blocks.size()];
+      for (std::size_t c = block.next.fetch_add(1, std::memory_order_relaxed); c < block.end;
+           c = block.next.fetch_add(1, std::memory_order_relaxed))
+        scan.cast(marks, c * kRaysPerChunk, std::min((c + 1) * kRaysPerChunk, num_rays), &free[t].list);
     }
   });
 }

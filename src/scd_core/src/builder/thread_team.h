@@ -10,7 +10,6 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace spatial_change_detection
@@ -37,13 +36,26 @@ struct Team
   std::mutex mutex;
   std::condition_variable finished;
 };
+
+/** Runs share t of a team: work(t) through a type-erased pointer to the caller's work. */
+using RunShare = void (*)(const void* work, int t);
+
+/**
+ * Hands share t of team to one of the process's helper threads, starting helpers until there
+ * are at least `helpers`. A helper runs it only if it takes the share first (Team::kOpen ->
+ * kTaken), then marks it kFinished; the helpers live as long as the process and wait for shares
+ * between calls (a thread started per stage cost its start and its first page faults at every
+ * stage of every scan).
+ */
+void postShare(const std::shared_ptr<Team>& team, int t, RunShare run, const void* work, int helpers);
 }  // namespace team_detail
 
 /**
  * Calls work(t) for t = 0..n-1, work(0) on the calling thread, and returns when all are done.
- * Share t goes to a new (detached) thread, unless the caller, done with its own, finds that
- * thread not yet started: then the caller does it itself. On a busy machine a new thread may
- * wait a whole time slice for a core; joining it would make every stage wait that long.
+ * Share t goes to a helper thread of the process (postShare), unless the caller, done with its
+ * own, finds that no helper took it yet: then the caller does it itself. On a busy machine a
+ * helper may wait a whole time slice for a core; waiting for it would make every stage wait that
+ * long. Several callers at once share the helpers (at worst a caller does every share itself).
  */
 template <class Work>
 void onThreads(int n, const Work& work)
@@ -55,18 +67,9 @@ void onThreads(int n, const Work& work)
     return;
   }
   const auto team = std::make_shared<Team>(n);
+  const team_detail::RunShare run = [](const void* w, int t) { (*static_cast<const Work*>(w))(t); };
   for (int t = 1; t < n; ++t)
-    std::thread([team, t, &work] {
-      int open = Team::kOpen;
-      if (!team->state[std::size_t(t)].compare_exchange_strong(open, Team::kTaken))
-        return;  // the caller did it: work may be gone, not touched
-      work(t);
-      {
-        std::lock_guard<std::mutex> lock(team->mutex);
-        team->state[std::size_t(t)] = Team::kFinished;
-      }
-      team->finished.notify_all();
-    }).detach();
+    team_detail::postShare(team, t, run, &work, n - 1);
   work(0);
   for (int t = 1; t < n; ++t)
   {
