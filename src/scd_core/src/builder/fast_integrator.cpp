@@ -398,9 +398,32 @@ struct Scan
   }
 
   /**
-   * Casts rays[first, last), marking the voxels they cross free; on the hash map (not the grid,
-   * which drainMorton reads out) also appends the mark indices of newly free voxels to
-   * *free_indices (with a crop box, also the odd voxel just outside it at a face tie: sortedCodes
+   * Casts rays[first, last) on the grid, marking the voxels they cross free (drainMorton reads
+   * them out: no list), the rays side by side (ray_lanes.h).
+   */
+  __attribute__((noinline)) void castOnGrid(VoxelMarkGrid& marks, std::size_t first, std::size_t last) const
+  {
+    GridStrides grid;
+    marks.strides(grid.strides);
+    grid.origin_index = marks.index(key_origin);
+    std::uint8_t scratch = 0;
+    const VoxelMarkGrid::FreeMarker marker = marks.freeMarker(&scratch);
+    const std::vector<Ray>& rays = buf.rays;
+    const auto begin = [&](std::size_t r, RayWalk* w) {
+      const Ray& ray = rays[r];
+      const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
+      const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, clip, grid, w);
+      if (start == kNoVoxel)
+        return false;
+      marker.markFree(w->index);
+      return start == kMoreVoxels;
+    };
+    walkRays(first, last, begin, marker);
+  }
+
+  /**
+   * Casts rays[first, last) on the hash map, marking the voxels they cross free and appending
+   * the mark indices of newly free voxels to *free_indices (with a crop box, also the odd voxel just outside it at a face tie: sortedCodes
    * and drainMorton drop those).
    * Each voxel is written to the output and the output advanced only if the voxel is new: the
    * branch on "new" was mispredicted often enough to cost a third of the casting time.
@@ -409,6 +432,7 @@ struct Scan
   __attribute__((noinline)) void cast(Marks& marks, std::size_t first, std::size_t last,
                                       IndexList* free_indices) const
   {
+    static_assert(!std::is_same<Marks, VoxelMarkGrid>::value, "the grid casts in castOnGrid");
     GridStrides grid;
     marks.strides(grid.strides);
     grid.origin_index = marks.index(key_origin);
@@ -419,34 +443,11 @@ struct Scan
     free_indices->resize(std::max(free_indices->capacity(), used + 4096));
     std::int64_t* out = free_indices->data() + used;
     std::int64_t* out_end = free_indices->data() + free_indices->size();
-    // The grid keeps every mark until drainMorton reads them out: no list of free voxels needed.
-    constexpr bool list = !std::is_same<Marks, VoxelMarkGrid>::value;
     const auto visit = [&](std::int64_t i) {
-      if (list)
-      {
-        *out = i;
-        out += marker.markFree(i);
-      }
-      else
-        marker.markFree(i);
+      *out = i;
+      out += marker.markFree(i);
     };
     const std::vector<Ray>& rays = buf.rays;
-    if constexpr (!list)
-    {
-      // No output to size: the rays walk side by side (ray_lanes.h).
-      const auto begin = [&](std::size_t r, RayWalk* w) {
-        const Ray& ray = rays[r];
-        const std::int64_t end_index = marks.contains(ray.key_end) ? marks.index(ray.key_end) : -1;
-        const RayStart start = beginRay(tree, origin, key_origin, ray.end, ray.key_end, end_index, crop, clip, grid, w);
-        if (start == kNoVoxel)
-          return false;
-        visit(w->index);
-        return start == kMoreVoxels;
-      };
-      walkRays(first, last, begin, marker);
-      free_indices->resize(used);
-      return;
-    }
     for (std::size_t r = first; r < last; ++r)
     {
       const Ray& ray = rays[r];
@@ -460,7 +461,7 @@ struct Scan
       std::size_t room = 8;
       for (unsigned a = 0; a < 3; ++a)
         room += std::size_t(std::abs(int(ray.key_end[a]) - int(key_origin[a])));
-      if (list && std::size_t(out_end - out) < room)
+      if (std::size_t(out_end - out) < room)
       {
         used = std::size_t(out - free_indices->data());
         free_indices->resize(std::max(2 * free_indices->size(), used + room));
@@ -524,7 +525,13 @@ void castAll(const Scan& scan, Marks& marks, int n, const First& first_on_thread
       ChunkCursor& block = blocks[(std::size_t(t) + k) % blocks.size()];
       for (std::size_t c = block.next.fetch_add(1, std::memory_order_relaxed); c < block.end;
            c = block.next.fetch_add(1, std::memory_order_relaxed))
-        scan.cast(marks, c * kRaysPerChunk, std::min((c + 1) * kRaysPerChunk, num_rays), &free[t].list);
+      {
+        const std::size_t first = c * kRaysPerChunk, last = std::min(first + kRaysPerChunk, num_rays);
+        if constexpr (std::is_same<Marks, VoxelMarkGrid>::value)
+          scan.castOnGrid(marks, first, last);
+        else
+          scan.cast(marks, first, last, &free[t].list);
+      }
     }
   });
 }
