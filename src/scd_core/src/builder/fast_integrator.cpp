@@ -423,8 +423,8 @@ struct Scan
 
   /**
    * Casts rays[first, last) on the hash map, marking the voxels they cross free and appending
-   * the mark indices of newly free voxels to *free_indices (with a crop box, also the odd voxel just outside it at a face tie: sortedCodes
-   * and drainMorton drop those).
+   * the mark indices of newly free voxels to *free_indices (with a crop box, also the odd voxel
+   * just outside it at a face tie: sortedCodes drops those).
    * Each voxel is written to the output and the output advanced only if the voxel is new: the
    * branch on "new" was mispredicted often enough to cost a third of the casting time.
    */
