@@ -14,7 +14,7 @@
 #include "morton_drain.h"
 #include "morton_update.h"
 #include "parallel_update.h"
-#include "point_key.h"
+#include "point_keys.h"
 #include "projective_pass.h"
 #include "ray_caster.h"
 #include "ray_lanes.h"
@@ -37,15 +37,6 @@ constexpr std::size_t kRaysPerChunk = 2048;
 constexpr unsigned kMaxSlabClasses = 4;
 // Points a thread turns into keys at a time: 32 image rows at 640 px.
 constexpr std::size_t kPointsPerKeyChunk = 20480;
-
-/**
- * Which of `classes` (a power of two) the key's z-slab of 8 voxels falls in: the classes share no
- * cell, and neighbouring pixels mostly share a slab.
- */
-unsigned slabClass(const octomap::OcTreeKey& k, unsigned classes)
-{
-  return (unsigned(k[2]) >> 3) & (classes - 1);
-}
 
 bool finite(const octomap::point3d& p)
 {
@@ -187,12 +178,10 @@ struct Scan
   }
 
   /**
-   * Keys of points[first, last) into pass->near (within reach voxels of the origin on every axis)
-   * or pass->far, growing pass->lo/hi (starting at the origin's key) over the near keys and the far
-   * keys' cut ends. A near key equal to the one before is dropped: dedupe would drop it anyway,
-   * and neighbouring pixels of a row mostly share a voxel. Dropped without a branch: whether a
-   * pixel starts a new voxel follows no pattern a predictor learns. Near keys go to
-   * pass->near[slabClass(key, slab_classes)], so that dedupe's threads each read only their own keys.
+   * Keys of points[first, last) (pointKeys) into pass->near (within reach voxels of the origin on
+   * every axis) or pass->far, growing pass->lo/hi (starting at the origin's key) over the near
+   * keys and the far keys' cut ends. Near keys go to pass->near[slabClass(key, slab_classes)], so
+   * that dedupe's threads each read only their own keys.
    */
   void keysOf(const octomap::Pointcloud& points, std::size_t first, std::size_t last, double factor, long reach,
               ScanBuffers::KeyChunk* pass) const
@@ -221,40 +210,15 @@ struct Scan
       pass->near[c].resize(last - first);
       out[c] = pass->near[c].data();
     }
-    octomap::OcTreeKey lo = key_origin, hi = key_origin;
-    std::size_t skipped = 0;
-    std::uint64_t previous = ~std::uint64_t(0);  // no key packs to this
-    for (std::size_t j = first; j < last; ++j)
-    {
-      octomap::OcTreeKey k;
-      if (!pointKey(factor, points[j], &k))
-      {
-        ++skipped;
-        continue;
-      }
-      bool near = true;
-      for (unsigned i = 0; i < 3; ++i)
-        near = near && std::labs(long(k[i]) - long(key_origin[i])) <= reach;
-      if (near)
-      {
-        const std::uint64_t packed = packKey(k);
-        const unsigned in_class = slabClass(k, kClasses);
-        // Each class's slot gets the key; only the key's class moves on, and only for a new key.
-        for (unsigned c = 0; c < kClasses; ++c)
-        {
-          *out[c] = k;
-          out[c] += (packed != previous) & (in_class == c);
-        }
-        previous = packed;
-        grow(&lo, &hi, k);
-      }
-      else
-      {
-        // Only the cut end (within max_range) needs to be inside the grid.
-        pass->far.push_back(k);
-        grow(&lo, &hi, cutRay(tree.keyToCoord(k)).key_end);
-      }
-    }
+    PointKeysOut keys;
+    keys.lo = keys.hi = key_origin;
+    pointKeys<kClasses>(&points[first], last - first, factor, key_origin, reach, out, &keys,
+                        [pass](const octomap::OcTreeKey& k) { pass->far.push_back(k); });
+    octomap::OcTreeKey lo = keys.lo, hi = keys.hi;
+    const std::size_t skipped = keys.skipped;
+    // Only a far key's cut end (within max_range) needs to be inside the grid.
+    for (const octomap::OcTreeKey& k : pass->far)
+      grow(&lo, &hi, cutRay(tree.keyToCoord(k)).key_end);
     for (unsigned c = 0; c < kClasses; ++c)
       pass->near[c].resize(std::size_t(out[c] - pass->near[c].data()));
     pass->lo = lo;
