@@ -186,9 +186,11 @@ public:
       std::uint8_t* target = scratch;
 #if defined(__x86_64__)
       // A conditional move the compiler cannot turn back into a branch (GCC did, in the hot loop).
-      asm("test %[seen], %[seen]\n\tcmovz %[cell], %[target]"
+      // The test on the byte itself: a masked copy to test cost two more instructions a voxel.
+      static_assert((kMarkFree | kMarkOccupied) == 3, "the test's mask");
+      asm("testb $3, %b[before]\n\tcmovz %[cell], %[target]"
           : [target] "+r"(target)
-          : [seen] "r"(seen), [cell] "r"(&cells[i])
+          : [before] "q"(before), [cell] "r"(&cells[i])
           : "cc");
 #else
       target = seen == 0 ? &cells[i] : scratch;
