@@ -54,6 +54,8 @@ public:
       return false;
     if ((created || !model_.nodeHasChildren(node)) && updatesAllAlike(depth, b, e))
       return leaf(node, created, b, e);
+    if (depth + 1 == descent_detail::kTreeDepth)
+      return leafParent(node, created, b, e);
     bool changed = false;
     forEachChild(node, depth, created, b, e, [](const std::uint64_t* p) { return *p; },
                  [&](octomap::OcTreeNode* child, bool child_created, const std::uint64_t* p, const std::uint64_t* q) {
@@ -137,6 +139,36 @@ private:
       if ((*p & 1) != hit)
         return false;
     return true;
+  }
+
+  /**
+   * run() one level above the leaves, where each code is one child: the children in a loop, not
+   * a call and a search for the end of each child's codes (most of a scan's nodes are here).
+   */
+  bool leafParent(octomap::OcTreeNode* node, bool created, const std::uint64_t* b, const std::uint64_t* e)
+  {
+    bool changed = false;
+    for (const std::uint64_t* p = b; p != e; ++p)
+    {
+      const unsigned child = unsigned(*p >> 1) & 7u;
+      bool child_created = false;
+      if (!model_.nodeChildExists(node, child))
+      {
+        // As in forEachChild.
+        if (!model_.nodeHasChildren(node) && !created)
+          nodes_.expandNode(node);
+        else
+        {
+          nodes_.createNodeChild(node, child);
+          child_created = true;
+        }
+        changed = true;
+      }
+      changed |= leaf(model_.getNodeChild(node, child), child_created, p, p + 1);
+    }
+    if (changed)
+      reevaluate(node);
+    return changed;
   }
 
   /** Updates a leaf (or, see updatesAllAlike, a node standing for all voxels of [b, e)) with *b's kind. */
