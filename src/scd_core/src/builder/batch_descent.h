@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <octomap/OcTree.h>
@@ -115,11 +116,35 @@ public:
     }
   }
 
-  /** What updateNode does to each ancestor on its way back up: prune, or take the children's maximum. */
+  /**
+   * What updateNode does to each ancestor on its way back up: prune (OcTree::pruneNode), or take
+   * the children's maximum (updateOccupancyChildren). Both tests in one pass over the children,
+   * with liboctomap's comparisons: collapsible = all eight exist, none has children, all values
+   * equal to the first's; the maximum as getMaxChildLogOdds takes it. The library's calls made
+   * two passes, through the library's virtual functions, for each of a scan's inner nodes.
+   */
   void reevaluate(octomap::OcTreeNode* node)
   {
-    if (!nodes_.pruneNode(node))
-      node->updateOccupancyChildren();
+    float max = -std::numeric_limits<float>::max();
+    bool collapsible = true;
+    const octomap::OcTreeNode* first = nullptr;
+    for (unsigned i = 0; i < 8; ++i)
+    {
+      if (!model_.nodeChildExists(node, i))
+      {
+        collapsible = false;
+        continue;
+      }
+      const octomap::OcTreeNode* child = model_.getNodeChild(node, i);
+      if (!first)
+        first = child;
+      collapsible = collapsible && !model_.nodeHasChildren(child) && child->getValue() == first->getValue();
+      const float l = child->getLogOdds();
+      if (l > max)
+        max = l;
+    }
+    if (!(collapsible && nodes_.pruneNode(node)))
+      node->setLogOdds(max);
   }
 
 private:
