@@ -19,6 +19,7 @@
 #include <octomap/octomap_types.h>
 
 #include "point_key.h"
+#include "simd.h"
 #include "voxel_marks.h"
 
 namespace spatial_change_detection
@@ -158,8 +159,7 @@ void pointKeys(const octomap::point3d* points, std::size_t n, double factor, con
                long reach, octomap::OcTreeKey* out[kClasses], PointKeysOut* result, const Far& far)
 {
 #if defined(__x86_64__)
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2)
+  if (useAvx2())
     return keys_detail::pointKeysAvx2<kClasses>(points, n, factor, origin, reach, out, result, far);
 #endif
   keys_detail::pointKeysScalar<kClasses>(points, n, factor, origin, reach, out, result, far);

@@ -15,6 +15,7 @@
 #endif
 
 #include "ray_caster.h"
+#include "simd.h"
 
 namespace spatial_change_detection
 {
@@ -188,8 +189,7 @@ template <class Begin, class Marker>
 inline void walkRays(std::size_t first, std::size_t last, const Begin& begin, const Marker& marker)
 {
 #if defined(__x86_64__)
-  static const bool lanes = __builtin_cpu_supports("avx2");
-  if (lanes)
+  if (useAvx2())
   {
     lanes_detail::walkRaysInLanes(first, last, begin, marker);
     return;
