@@ -10,3 +10,6 @@ tolerance_m: 0.0
 # "firmly" free, and the firm-free test (detector.yaml) would drop every exceeding cluster. Space
 # the camera only grazed is what the line-of-sight test (viewpoints_m) handles for a fixed camera.
 exceeding_firm_free_min_fraction: 0.0
+# A new object hides the surfaces behind it from the one camera (the table in its shadow is then
+# occupied in the model and unknown in the target): the extent growth would follow that table.
+extent_growth_max_m: 0.0

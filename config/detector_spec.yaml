@@ -10,5 +10,6 @@ min_extent_m: 0.0           # SPEC filters by summed cell volume only
 min_width_m: 0.0
 min_cells: 0
 extent_center: false         # the volume-weighted mean of the cells
+extent_growth_max_m: 0.0     # bounds of the cells
 registration_max_shift_m: 0.0
 exceeding_firm_free_min_fraction: 0.0  # any free model leaf is evidence, however weak

@@ -85,6 +85,16 @@ def registration_line(pipe, ds, recs, r):
             f"{g['rms_before']*100:.1f} -> {g['rms_after']*100:.1f} cm {g['note']}")
 
 
+def quantised_center(box, res):
+    """The extent centre a perfect octree of leaf `res` would give for `box`: x, y the middle of
+    the voxels it touches, z the middle of the centres of the voxels holding its bottom (the
+    support) and its top; a face on a voxel face counts in the voxel above it."""
+    lo = [np.floor(box.min[i] / res + 1e-6) * res for i in range(2)]
+    hi = [(np.floor(box.max[i] / res - 1e-6) + 1) * res for i in range(2)]
+    z = [(np.floor(v / res + 1e-6) + 0.5) * res for v in (box.min[2], box.max[2])]
+    return np.array([0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (z[0] + z[1])])
+
+
 def fmt(v):
     return "(" + ", ".join(f"{x:.2f}" for x in v) + ")"
 
@@ -128,6 +138,9 @@ def analyse(ds, pipe, label, verbose):
                 lines.append(f"  TP {kind:9s} {m.box_id:8s} centre - box centre "
                              f"{fmt(np.subtract(c.center, box.center) * 100)} cm, bounds "
                              f"{fmt(c.min)}-{fmt(c.max)} box {fmt(box.min)}-{fmt(box.max)}")
+                q = quantised_center(box, margin) - box.center
+                lines.append(f"  TP {kind:9s} {m.box_id:8s} perfect-octree centre - box centre "
+                             f"{fmt(q * 100)} cm ({np.linalg.norm(q) * 100:.1f} cm)")
                 lines.append(f"  TP {kind:9s} {m.box_id:8s} centre err {m.center_error_m*100:4.1f}"
                              f" cm, bounds-centre err {m.bounds_center_error_m*100:4.1f} cm,"
                              f" {c.cell_count} cells, extent {fmt(np.subtract(c.max, c.min))}")
@@ -203,7 +216,8 @@ def args_tmp():
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--set", default="repro",
-                   choices=("repro", "ideal", "layout3", "noise-x2", "mosd", "mosd_stacked"))
+                   choices=("repro", "ideal", "layout3", "aisle", "aisle-regions", "noise-x2", "mosd",
+                            "mosd_stacked"))
     p.add_argument("--frames", type=int, default=60)
     p.add_argument("--cache", default=os.path.join(EVAL_DIR, "cache"))
     p.add_argument("-v", "--verbose", action="store_true", help="also list the TPs")

@@ -130,6 +130,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_core_io.cpp
     test/test_detection_octree.cpp
     test/test_detection_regions.cpp
+    test/test_extent_growth.cpp
     test/test_fast_vs_thesis.cpp
     test/test_firm_free.cpp
     test/test_incidence.cpp

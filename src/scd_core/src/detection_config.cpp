@@ -71,6 +71,8 @@ std::string DetectionConfig::validate() const
     return "exceeding_firm_free_min_fraction must be in [0, 1], got " + std::to_string(exceeding_firm_free_min_fraction);
   if (!(model_firm_free_max_probability > 0.0 && model_firm_free_max_probability < 0.5))
     return "model_firm_free_max_probability must be in (0, 0.5), got " + std::to_string(model_firm_free_max_probability);
+  if (!std::isfinite(extent_growth_max_m) || extent_growth_max_m < 0.0)
+    return "extent_growth_max_m must be finite and >= 0, got " + std::to_string(extent_growth_max_m);
   if (!std::isfinite(registration_max_shift_m) || registration_max_shift_m < 0.0)
     return "registration_max_shift_m must be finite and >= 0, got " + std::to_string(registration_max_shift_m);
   for (const Vec3& v : viewpoints_m)
@@ -96,6 +98,9 @@ bool DetectionConfig::profile(const std::string& name, DetectionConfig* config)
     // A fixed camera's model may be one view (no firm free space); grazed space is what the
     // line-of-sight test (viewpoints_m) handles there.
     config->exceeding_firm_free_min_fraction = 0.0;
+    // New objects cast shadows on a one-view model's surfaces (the table behind them): a
+    // removed object's extent would grow over that hidden table.
+    config->extent_growth_max_m = 0.0;
   }
   return true;
 }
@@ -115,6 +120,7 @@ DetectionConfig DetectionConfig::spec()
   config.registration_max_shift_m = 0.0;
   config.exceeding_firm_free_min_fraction = 0.0;
   config.extent_center = false;
+  config.extent_growth_max_m = 0.0;
   return config;
 }
 

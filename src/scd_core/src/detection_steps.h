@@ -11,8 +11,12 @@
 #include <string>
 #include <vector>
 
+#include <octomap/octomap_utils.h>
+
 #include "clusters.h"
+#include "extent_growth.h"
 #include "firm_free.h"
+#include "piece_merge.h"
 #include "scd_core/algorithm.h"
 #include "scd_core/detection_config.h"
 
@@ -67,9 +71,27 @@ void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cel
     return;
   // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.
   const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
+  const GrowthRule growth{ octomap::logodds(config.occupied_min_probability),
+                           octomap::logodds(config.free_max_probability),
+                           toleranceVoxels(config.tolerance_m, resolution),
+                           extentGrowthSteps(config.extent_growth_max_m, resolution) };
+  std::vector<KeySet> touched(out->size() - first);
   for (std::size_t i = first; i < out->size(); ++i)
   {
     const bool is_missing = i >= first_missing;
+    growExtent(&(*out)[i], is_missing ? model : target, is_missing ? target : model, growth, &touched[i - first]);
+  }
+  const std::size_t exceeding_count = first_missing - first;
+  mergeTouchingPieces(out, first_missing, out->size(),
+                      std::vector<KeySet>(touched.begin() + exceeding_count, touched.end()), resolution);
+  touched.resize(exceeding_count);
+  const std::size_t missing_begin = first_missing;
+  const std::size_t before = out->size();
+  mergeTouchingPieces(out, first, first_missing, touched, resolution);
+  const std::size_t merged_missing = missing_begin - (before - out->size());
+  for (std::size_t i = first; i < out->size(); ++i)
+  {
+    const bool is_missing = i >= merged_missing;
     setExtentCenter(&(*out)[i], resolution, is_missing ? &model : &target, is_missing ? &target : &model, steps);
   }
 }

@@ -181,7 +181,8 @@ CLI_JSON_NAMES = {"exceeding_ratio": "exceeding_ratio", "missing_ratio": "missin
                   "occupied_min_probability": "occupied_min_probability",
                   "registration_max_shift_m": "registration_max_shift",
                   "exceeding_firm_free_min_fraction": "exceeding_firm_free_min_fraction",
-                  "model_firm_free_max_probability": "model_firm_free_max_probability"}
+                  "model_firm_free_max_probability": "model_firm_free_max_probability",
+                  "extent_growth_max_m": "extent_growth_max"}
 
 
 def yaml_values(*names):

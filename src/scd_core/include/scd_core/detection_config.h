@@ -87,6 +87,15 @@ struct DetectionConfig
    * cells, at most tolerance + 1 voxel down), since the contact layer is never inconsistent.
    */
   bool extent_center = true;
+  /// With extent_center, in octree mode: how far past its cells a cluster's bounds (and so its
+  /// extent centre) may reach [m], through voxels its own tree holds occupied and the other tree
+  /// neither holds occupied nor calls free, except inside the tolerance ring: the object's
+  /// surface out of the other recording's sight (a removed box seen there only from the front)
+  /// or beside an unchanged one (the band the ring vetoed). Whole voxels, within the cells'
+  /// height, at most the cells' largest side (extent_growth.h). Clusters of one kind whose
+  /// growth reached each other's cells are one (piece_merge.h: an occluder split the object).
+  /// >= 0; 0 = the cells' bounds, no joining.
+  double extent_growth_max_m = 0.3;
   /// SPEC's size filter: clusters with less summed cell volume are dropped [m^3], >= 0. The
   /// cells are the visible surface shell, so this asks a bigger object at a finer resolution
   /// (0.001 m^3 is 8 cells at 5 cm but 125 at 2 cm, a face of 22 cm); 0 = off (default).

@@ -35,6 +35,7 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--model-firm-free-max-probability", &o->config.model_firm_free_max_probability },
     { "--min-extent", &o->config.min_extent_m },
     { "--min-width", &o->config.min_width_m },
+    { "--extent-growth", &o->config.extent_growth_max_m },
   };
   if (paths.count(flag))
   {
@@ -191,7 +192,8 @@ std::string cliUsage()
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
          "              [--exceeding-firm-free-min-fraction 0.5] [--model-firm-free-max-probability 0.2]\n"
          "              [--viewpoint X,Y,Z ...]\n"
-         "              [--center extent|cells] [--algorithm fast|thesis] [--threads 2] [--repeat 1]\n"
+         "              [--center extent|cells] [--extent-growth 0.3] [--algorithm fast|thesis] [--threads 2]\n"
+         "              [--repeat 1]\n"
          "              [--trees compact|octomap] [--frame FRAME] [--export cells.ply|cells.pcd ...] --json out.json\n"
          "Octree mode: --model and --target. Regions mode: --regions and one octree (--target or --model).\n"
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
@@ -204,6 +206,9 @@ std::string cliUsage()
          "--semantics spec first sets SPEC section 3 exactly (tolerance 0, no probability margins,\n"
          "ratios 0, no registration, cell-mean centres); --registration-max-shift in m (0 = none);\n"
          "--center: extent (middle of the object's extent, bottom at its support) or cells (SPEC mean).\n"
+         "--extent-growth (m): with --center extent, how far the bounds may reach past the cells through\n"
+         "voxels occupied in the cluster's own tree that the other tree did not see or saw free only in\n"
+         "the tolerance ring (robot 0.3, fixed-camera 0; 0 = the cells' bounds).\n"
          "--viewpoint X,Y,Z (repeatable, m): where the sensor stood; a cell is inconsistent only if the\n"
          "tree that calls it free had a line of sight to it (a static camera: give its position).\n"
          "later flags override single values. --threads: of the comparison walk (same result for any).\n"

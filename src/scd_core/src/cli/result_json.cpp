@@ -106,7 +106,8 @@ void writeReportJson(const RunReport& r, std::ostream& out)
       << ",\n  \"registration_max_shift\": " << number(r.config.registration_max_shift_m)
       << ",\n  \"exceeding_firm_free_min_fraction\": " << number(r.config.exceeding_firm_free_min_fraction)
       << ",\n  \"model_firm_free_max_probability\": " << number(r.config.model_firm_free_max_probability)
-      << ",\n  \"center_estimate\": " << quote(r.config.extent_center ? "extent" : "cells") << ",\n  \"viewpoints\": [";
+      << ",\n  \"center_estimate\": " << quote(r.config.extent_center ? "extent" : "cells")
+      << ",\n  \"extent_growth_max\": " << number(r.config.extent_growth_max_m) << ",\n  \"viewpoints\": [";
   for (std::size_t i = 0; i < r.config.viewpoints_m.size(); ++i)
     out << (i ? ", " : "") << vec(r.config.viewpoints_m[i]);
   out << "],\n";

@@ -132,6 +132,7 @@ DetectionConfig toDetectionConfig(const DetectorConfig& dynamic)
   config.occupied_min_probability = dynamic.occupied_min_probability;
   config.registration_max_shift_m = dynamic.registration_max_shift_m;
   config.extent_center = dynamic.extent_center;
+  config.extent_growth_max_m = dynamic.extent_growth_max_m;
   config.num_threads = dynamic.num_threads;
   if (!parseAlgorithm(dynamic.algorithm, &config.algorithm))
     config.algorithm = Algorithm::Fast;  // the cfg enum only offers valid names
