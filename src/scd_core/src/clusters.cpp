@@ -49,16 +49,17 @@ bool occupiedAt(const Tree& tree, double x, double y, double z)
   return node && tree.isNodeOccupied(node);
 }
 
-/// The centre z of the support voxel below (x, y, from z downwards), or NaN if none is reached.
-template <class Tree>
-double supportBelow(const Tree& own, const Tree& other, double x, double y, double z,
-                    double resolution, int max_steps)
+/// The centre z of the support voxel below (x, y, from z downwards): through voxels `own` holds
+/// occupied, the first where isSupport(x, y, z); NaN if none is reached.
+template <class Tree, class IsSupport>
+double supportBelow(const Tree& own, const IsSupport& isSupport, double x, double y, double z, double resolution,
+                    int max_steps)
 {
   for (int step = 0; step < max_steps; ++step, z -= resolution)
   {
     if (!occupiedAt(own, x, y, z))
       return std::numeric_limits<double>::quiet_NaN();  // the cluster's object ends here: floating
-    if (occupiedAt(other, x, y, z))
+    if (isSupport(x, y, z))
       return z;
   }
   return std::numeric_limits<double>::quiet_NaN();
@@ -216,13 +217,13 @@ std::vector<std::vector<std::size_t>> groups(std::size_t n, UnionFind* sets)
   }
   return out;
 }
-/// setExtentCenter for either tree type (OcTree, CompactOcTree).
-template <class Tree>
-void extentCenterIn(Cluster* cluster, double resolution, const Tree* own, const Tree* other, int max_steps)
+/// setExtentCenter for either tree type (OcTree, CompactOcTree) and either support test.
+template <class Tree, class IsSupport>
+void extentCenterIn(Cluster* cluster, double resolution, const Tree* own, const IsSupport& isSupport, int max_steps)
 {
   for (int i = 0; i < 3; ++i)
     cluster->center[i] = 0.5 * (cluster->min[i] + cluster->max[i]);
-  if (!own || !other || cluster->cells.empty())
+  if (!own || cluster->cells.empty())
     return;
   // Votes per support height, counted in voxels below the bottom (integers: exact ties).
   std::map<int, std::size_t> votes;
@@ -232,7 +233,7 @@ void extentCenterIn(Cluster* cluster, double resolution, const Tree* own, const 
     const BoundingBox box = cell.box(resolution);
     if (box.min()[2] > bottom + 0.5 * resolution)
       continue;  // not in the lowest layer
-    const double z = supportBelow(*own, *other, box.center()[0], box.center()[1], bottom - 0.5 * resolution,
+    const double z = supportBelow(*own, isSupport, box.center()[0], box.center()[1], bottom - 0.5 * resolution,
                                   resolution, max_steps);
     if (!std::isnan(z))
       ++votes[static_cast<int>(std::lround((bottom - 0.5 * resolution - z) / resolution))];
@@ -253,13 +254,22 @@ void extentCenterIn(Cluster* cluster, double resolution, const Tree* own, const 
 void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree* own, const octomap::OcTree* other,
                      int max_steps)
 {
-  extentCenterIn(cluster, resolution, own, other, max_steps);
+  const auto inOther = [other](double x, double y, double z) { return occupiedAt(*other, x, y, z); };
+  extentCenterIn(cluster, resolution, other ? own : nullptr, inOther, max_steps);
 }
 
 void setExtentCenter(Cluster* cluster, double resolution, const CompactOcTree* own, const CompactOcTree* other,
                      int max_steps)
 {
-  extentCenterIn(cluster, resolution, own, other, max_steps);
+  const auto inOther = [other](double x, double y, double z) { return occupiedAt(*other, x, y, z); };
+  extentCenterIn(cluster, resolution, other ? own : nullptr, inOther, max_steps);
+}
+
+void setRegionExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree& target, double floor_z,
+                           int max_steps)
+{
+  const auto belowFloor = [floor_z](double, double, double z) { return z < floor_z; };
+  extentCenterIn(cluster, resolution, &target, belowFloor, max_steps);
 }
 
 bool bigEnough(const Cluster& cluster, double resolution, const DetectionConfig& config)

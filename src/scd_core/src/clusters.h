@@ -44,7 +44,16 @@ void setExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree*
                      int max_steps);
 void setExtentCenter(Cluster* cluster, double resolution, const CompactOcTree* own, const CompactOcTree* other,
                      int max_steps);
-/// Regions mode (no trees): the middle of the bounds.
+/**
+ * Regions mode, an exceeding cluster in a free region whose floor is at floor_z [m]: the middle
+ * of the bounds, except that the bottom goes down to the support, as setExtentCenter's, with the
+ * support the first voxel (through voxels `target` classifies occupied, at most max_steps) whose
+ * centre lies below the region's floor: the region ends short of the shelf or floor under it, and
+ * its inside, shrunk by the tolerance, shorter still.
+ */
+void setRegionExtentCenter(Cluster* cluster, double resolution, const octomap::OcTree& target, double floor_z,
+                           int max_steps);
+/// Regions mode without a tree: the middle of the bounds.
 inline void setExtentCenter(Cluster* cluster, double resolution, std::nullptr_t, std::nullptr_t, int max_steps)
 {
   setExtentCenter(cluster, resolution, static_cast<const octomap::OcTree*>(nullptr), nullptr, max_steps);

@@ -306,8 +306,10 @@ DetectionResult detectRegionChanges(const std::vector<Region>& regions, const oc
                        config, &found);
       for (Cluster& cluster : found)
       {
+        // The support may sit below the band the shrink left out: look that far down, plus one.
         if (config.extent_center)
-          setExtentCenter(&cluster, resolution, nullptr, nullptr, 0);
+          setRegionExtentCenter(&cluster, resolution, target, boxes[i].min()[2],
+                                toleranceVoxels(config.tolerance_m, resolution) + 2);
         cluster.region_id = region.id;
         cluster.region_name = region.name;
         result.clusters.push_back(std::move(cluster));
