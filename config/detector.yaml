@@ -65,4 +65,4 @@ volume_threshold_m3: 0.0     # [dyn] SPEC's filter: clusters with less summed ce
 extent_center: true          # [dyn] report the centre of the object's extent (cluster bounds, bottom taken down to the
                              #       support it rests on) instead of the volume-weighted cell mean (false = SPEC §3)
 extent_growth_max_m: 0.3     # [dyn] with extent_center: the bounds may reach this far past the cells through voxels
-                             #       occupied in the cluster's own tree that the other did not see (0 = the cells' bounds) [m]
+                             #       occupied in the cluster's own tree, not in the other; pieces it reaches join (0 = off) [m]

@@ -47,6 +47,21 @@ inline int toleranceVoxels(double tolerance_m, double resolution)
   return static_cast<int>(std::ceil(tolerance_m / resolution - 1e-6));
 }
 
+/// Grows the extent of the clusters [begin, end) of *out (one kind, standing in `own`) and
+/// joins those whose growth reached each other's cells (extent_growth.h, piece_merge.h).
+template <class Tree>
+void growAndJoin(std::vector<Cluster>* out, std::size_t begin, std::size_t end, const Tree& own, const Tree& other,
+                 const GrowthRule& growth, double resolution)
+{
+  if (growth.max_steps <= 0)
+    return;
+  const KeyOwners owners = cellOwners(*out, begin, end);
+  std::vector<KeySet> touched(end - begin);
+  for (std::size_t i = begin; i < end; ++i)
+    growExtent(&(*out)[i], own, other, growth, owners, i - begin, &touched[i - begin]);
+  mergeTouchingPieces(out, begin, end, owners, touched, resolution);
+}
+
 /**
  * Clusters the exceeding, then the missing cells (clusterAndFilter) and appends them to out; drops
  * the exceeding clusters where the model's free claim is weak (exceeding_firm_free_min_fraction);
@@ -72,23 +87,12 @@ void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cel
   // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.
   const int steps = toleranceVoxels(config.tolerance_m, resolution) + 2;
   const GrowthRule growth{ octomap::logodds(config.occupied_min_probability),
-                           octomap::logodds(config.free_max_probability),
-                           toleranceVoxels(config.tolerance_m, resolution),
                            extentGrowthSteps(config.extent_growth_max_m, resolution) };
-  std::vector<KeySet> touched(out->size() - first);
-  for (std::size_t i = first; i < out->size(); ++i)
-  {
-    const bool is_missing = i >= first_missing;
-    growExtent(&(*out)[i], is_missing ? model : target, is_missing ? target : model, growth, &touched[i - first]);
-  }
-  const std::size_t exceeding_count = first_missing - first;
-  mergeTouchingPieces(out, first_missing, out->size(),
-                      std::vector<KeySet>(touched.begin() + exceeding_count, touched.end()), resolution);
-  touched.resize(exceeding_count);
-  const std::size_t missing_begin = first_missing;
+  // Missing first: joining exceeding pieces then shifts the missing ones, never the reverse.
+  growAndJoin(out, first_missing, out->size(), model, target, growth, resolution);
   const std::size_t before = out->size();
-  mergeTouchingPieces(out, first, first_missing, touched, resolution);
-  const std::size_t merged_missing = missing_begin - (before - out->size());
+  growAndJoin(out, first, first_missing, target, model, growth, resolution);
+  const std::size_t merged_missing = first_missing - (before - out->size());
   for (std::size_t i = first; i < out->size(); ++i)
   {
     const bool is_missing = i >= merged_missing;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -48,70 +49,62 @@ inline std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, 
   return keys;
 }
 
-/// What the growth may pass: own evidence of occupied space, and in the other tree no occupied
-/// leaf and no free evidence, unless the tolerance ring (ring voxels, L-inf) vetoed that evidence.
+/// What the growth may pass: own evidence of occupied space that the other tree does not hold
+/// occupied and that is no cell of another cluster of the kind.
 struct GrowthRule
 {
-  float own_min_log_odds;         ///< own leaf log-odds >= this
-  float other_free_max_log_odds;  ///< other leaf log-odds <= this: free evidence
-  int ring_voxels;                ///< the tolerance ring in voxels (0: no ring)
-  int max_steps;                  ///< voxels past the cells, at most
+  float own_min_log_odds;  ///< own leaf log-odds >= this
+  int max_steps;           ///< voxels past the cells, at most
 };
 
-/// True if `other` classifies a leaf within `ring` voxels (L-inf) of key occupied.
-template <class Tree>
-bool occupiedWithin(const Tree& other, const std::array<int, 3>& key, int ring)
+/// Leaf key -> index (from `begin`) of the cluster in [begin, end) whose cells hold it.
+using KeyOwners = std::unordered_map<octomap::OcTreeKey, std::size_t, octomap::OcTreeKey::KeyHash>;
+
+inline KeyOwners cellOwners(const std::vector<Cluster>& clusters, std::size_t begin, std::size_t end)
 {
-  for (int i = -ring; i <= ring; ++i)
-    for (int j = -ring; j <= ring; ++j)
-      for (int k = -ring; k <= ring; ++k)
-      {
-        const int x = key[0] + i, y = key[1] + j, z = key[2] + k;
-        if (std::min({ x, y, z }) < 0 || std::max({ x, y, z }) > 65535)
-          continue;
-        const auto* leaf = other.search(octomap::OcTreeKey(x, y, z));
-        if (leaf && other.isNodeOccupied(leaf))
-          return true;
-      }
-  return false;
+  KeyOwners owners;
+  for (std::size_t i = begin; i < end; ++i)
+  {
+    KeySet keys;
+    for (const octomap::OcTreeKey& key : leafKeys(clusters[i].cells, &keys))
+      owners[key] = i - begin;
+  }
+  return owners;
 }
 
-/// True if the growth may take the leaf voxel at key n.
+/// True if the growth of cluster `self` may take the leaf voxel at key n; *piece if n is a cell
+/// of another cluster of the kind (the growth stops there: a piece of the same object, maybe).
+/// What passes besides unseen space: the band the tolerance ring vetoed beside an unchanged
+/// surface, and inconsistent cells the filters dropped (specks, outside the searchable box).
 template <class Tree>
-bool mayGrowInto(const Tree& own, const Tree& other, const std::array<int, 3>& n, const GrowthRule& rule,
-                 bool* change)
+bool mayGrowInto(const Tree& own, const Tree& other, const octomap::OcTreeKey& key, const GrowthRule& rule,
+                 const KeyOwners& owners, std::size_t self, bool* piece)
 {
-  *change = false;
-  const octomap::OcTreeKey key(n[0], n[1], n[2]);
+  const auto owner = owners.find(key);
+  *piece = owner != owners.end() && owner->second != self;
+  if (*piece)
+    return false;
   const auto* mine = own.search(key);
   if (!mine || !own.isNodeOccupied(mine) || mine->getLogOdds() < rule.own_min_log_odds)
     return false;
   const auto* theirs = other.search(key);
-  if (!theirs)
-    return true;  // out of the other recording's sight
-  if (other.isNodeOccupied(theirs))
-    return false;
-  // Free evidence there is a change (another cluster's cell, or one the filters dropped) unless
-  // the ring vetoed it: the band beside an unchanged surface.
-  if (theirs->getLogOdds() > rule.other_free_max_log_odds || occupiedWithin(other, n, rule.ring_voxels))
-    return true;
-  *change = true;
-  return false;
+  return !theirs || !other.isNodeOccupied(theirs);
 }
 
 /**
  * Widens cluster->min/max over the leaf voxels reachable from its cells (26-neighbours, at most
  * rule.max_steps voxels away, and at most the cells' largest side) that mayGrowInto() allows:
- * the rest of the object's seen surface that the comparison could not call inconsistent (surface
- * the other recording never observed, or the band the tolerance ring vetoed beside an unchanged
- * surface). Only within the
- * cells' height: the front face a camera sees spans the object's height (the support rule of
+ * the rest of the object's seen surface that the comparison did not call inconsistent (surface
+ * the other recording never observed, the band the tolerance ring vetoed beside an unchanged
+ * surface); `self` is the cluster's index in `owners`, `touched` gets the other clusters' cells
+ * the growth reached. Only within the cells' height: the front face a camera sees spans the object's height (the support rule of
  * setExtentCenter then takes the bottom down), while a fixture shifted by the calibration error
  * (a rack post, occupied in one tree, free in the other beside it) would lead the growth up or
  * down along it. Cells, volume and centre unchanged.
  */
 template <class Tree>
-void growExtent(Cluster* cluster, const Tree& own, const Tree& other, const GrowthRule& rule, KeySet* touched)
+void growExtent(Cluster* cluster, const Tree& own, const Tree& other, const GrowthRule& rule, const KeyOwners& owners,
+                std::size_t self, KeySet* touched)
 {
   const double res = own.getResolution();
   // An object is seldom deeper than it is wide: the growth never exceeds the cells' largest side.
@@ -136,13 +129,13 @@ void growExtent(Cluster* cluster, const Tree& own, const Tree& other, const Grow
             *std::max_element(n.begin(), n.end()) > 65535)
           continue;
         const octomap::OcTreeKey neighbour(n[0], n[1], n[2]);
-        bool change = false;
+        bool piece = false;
         if (!seen.insert(neighbour).second)
           continue;
-        if (!mayGrowInto(own, other, n, rule, &change))
+        if (!mayGrowInto(own, other, neighbour, rule, owners, self, &piece))
         {
-          if (change)
-            touched->insert(neighbour);  // another change's voxel: maybe a piece of this object
+          if (piece)
+            touched->insert(neighbour);
           continue;
         }
         next.push_back(neighbour);

@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <iterator>
 #include <numeric>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -18,22 +17,16 @@ namespace spatial_change_detection
 {
 /**
  * Merges the clusters in [begin, end) of *clusters (one kind) where the growth of one touched a
- * cell of another (touched[i - begin]: the other-change voxels cluster i's growth reached): an
+ * cell of another (owner: cellOwners() of the range; touched[i - begin]: the other clusters'
+ * cells cluster i's growth reached): an
  * object an occluder (a rack post in front) split into pieces that its own seen surface joins.
  * A merged cluster has the union of the cells (volume and cell mean recomputed) and of the
  * grown bounds; its extent centre is still to be set. Order kept (first member's place).
  */
 inline void mergeTouchingPieces(std::vector<Cluster>* clusters, std::size_t begin, std::size_t end,
-                                const std::vector<KeySet>& touched, double resolution)
+                                const KeyOwners& owner, const std::vector<KeySet>& touched, double resolution)
 {
   const std::size_t n = end - begin;
-  std::unordered_map<octomap::OcTreeKey, std::size_t, octomap::OcTreeKey::KeyHash> owner;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    KeySet keys;
-    for (const octomap::OcTreeKey& key : leafKeys((*clusters)[begin + i].cells, &keys))
-      owner[key] = i;
-  }
   std::vector<std::size_t> root(n);
   std::iota(root.begin(), root.end(), 0);
   auto find = [&root](std::size_t i) {

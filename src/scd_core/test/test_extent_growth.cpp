@@ -174,10 +174,10 @@ TEST_P(ExtentGrowth, OffBySpecAndNegativeOrNaNIsRejected)
   EXPECT_EQ(c.validate(), "");
 }
 
-TEST_P(ExtentGrowth, GrowthDoesNotEnterVoxelsTheOtherTreeCallsFree)
+TEST_P(ExtentGrowth, GrowthTakesASpeckTheSizeFilterDropped)
 {
-  // A new block, a voxel the model never saw, then a speck the size filter drops (free in the
-  // model, not vetoed: a change of its own): the block's bounds take the unseen voxel only.
+  // A new block, a voxel the model never saw, then a speck the size filter drops: no cluster of
+  // its own, so the block's bounds take it (a cluster's cells would join it instead, below).
   auto model = freeSpaceWithHoles({ { { 0.5, 0.5, 0.5 }, { 0.6, 0.6, 0.6 } } });
   auto target = freeSpace(kRes, { 0, 0, 0 }, { 2, 2, 2 });
   fillBox(target.get(), { 0.2, 0.5, 0.5 }, { 0.5, 0.8, 0.8 }, true);
@@ -188,7 +188,8 @@ TEST_P(ExtentGrowth, GrowthDoesNotEnterVoxelsTheOtherTreeCallsFree)
   c.min_cells = 5;
   const auto result = scd::detectOctreeChanges(*model, *target, c);
   ASSERT_EQ(result.clusters.size(), 1u);
-  EXPECT_NEAR(result.clusters[0].max[0], 0.6, 1e-9);
+  EXPECT_NEAR(result.clusters[0].max[0], 0.7, 1e-9);
+  EXPECT_NEAR(result.clusters[0].volume_m3, 0.3 * 0.3 * 0.3, 1e-9);  // the block's cells only
 }
 
 TEST_P(ExtentGrowth, PiecesAnOccluderSplitAreOneCluster)

@@ -89,11 +89,11 @@ struct DetectionConfig
   bool extent_center = true;
   /// With extent_center, in octree mode: how far past its cells a cluster's bounds (and so its
   /// extent centre) may reach [m], through voxels its own tree holds occupied and the other tree
-  /// neither holds occupied nor calls free, except inside the tolerance ring: the object's
-  /// surface out of the other recording's sight (a removed box seen there only from the front)
-  /// or beside an unchanged one (the band the ring vetoed). Whole voxels, within the cells'
-  /// height, at most the cells' largest side (extent_growth.h). Clusters of one kind whose
-  /// growth reached each other's cells are one (piece_merge.h: an occluder split the object).
+  /// does not, and that are no other cluster's cells: the object's surface out of the other
+  /// recording's sight (a removed box seen there only from the front) or beside an unchanged one
+  /// (the band the ring vetoed). Whole voxels, within the cells' height, at most the cells'
+  /// largest side (extent_growth.h). Clusters of one kind whose growth reached each other's
+  /// cells are one (piece_merge.h: an occluder split the object).
   /// >= 0; 0 = the cells' bounds, no joining.
   double extent_growth_max_m = 0.3;
   /// SPEC's size filter: clusters with less summed cell volume are dropped [m^3], >= 0. The
