@@ -216,8 +216,8 @@ def args_tmp():
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--set", default="repro",
-                   choices=("repro", "ideal", "layout3", "aisle", "aisle-regions", "noise-x2", "mosd",
-                            "mosd_stacked"))
+                   choices=("repro", "ideal", "layout3", "aisle", "aisle-regions", "noise-x2",
+                            "mosd", "mosd_stacked"))
     p.add_argument("--frames", type=int, default=60)
     p.add_argument("--cache", default=os.path.join(EVAL_DIR, "cache"))
     p.add_argument("-v", "--verbose", action="store_true", help="also list the TPs")

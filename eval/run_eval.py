@@ -28,6 +28,10 @@ def parse_args(argv):
     p.add_argument("--no-grid", action="store_true", help="default parameters only")
     p.add_argument("--cache", default=os.path.join(EVAL_DIR, "cache"))
     p.add_argument("--results", default=os.path.join(EVAL_DIR, "results"))
+    p.add_argument("--detect", help="detect executable to use instead of the sourced one, on the "
+                   "octrees of the sourced build_octree (a build whose libscd_core differs would "
+                   "otherwise rebuild every octree: build_octree links it)")
+    p.add_argument("--detect-args", default="", help="extra detect flags, space separated")
     return p.parse_args(argv)
 
 
@@ -121,6 +125,9 @@ def main(argv=None):
     for ds in sets:
         ds.with_grid = ds.with_grid and not args.no_grid
     pipe = Pipeline(args.cache)
+    if args.detect:
+        from analyse_errors import use_private_detect
+        use_private_detect(pipe, os.path.abspath(args.detect), args.detect_args.split())
     os.makedirs(args.results, exist_ok=True)
     bar, tick = progress(sum(ds.steps() for ds in sets))
     start = time.monotonic()
