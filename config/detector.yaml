@@ -61,6 +61,9 @@ searchable_max_z_m: 1.0      # [dyn]
 min_extent_m: 0.05           # [dyn] clusters whose bounds' largest side is shorter are dropped [m] (object-sized filter)
 min_width_m: 0.04            # [dyn] ... and whose second-largest side is shorter: a line one voxel thick is a cropped edge or a grazing ray [m]
 min_cells: 10                # [dyn] clusters with fewer cells are dropped (noise is a handful; one face of a 6 cm object is 9 at 2 cm)
+unseen_growth_m: 0.0         # octree mode: a kept cluster continues this far over surface the other map has no evidence
+                             #       for (the builder leaves 4 cm + half a voxel unknown in front of each surface) [m]; 0 = off
+                             #       (a robot's maps: extent_growth_max_m covers it; the fixed-camera profile: 0.05)
 volume_threshold_m3: 0.0     # [dyn] SPEC's filter: clusters with less summed cell volume are dropped [m^3]; 0 = off
 extent_center: true          # [dyn] report the centre of the object's extent (cluster bounds, bottom taken down to the
                              #       support it rests on) instead of the volume-weighted cell mean (false = SPEC §3)

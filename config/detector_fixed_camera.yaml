@@ -13,3 +13,7 @@ exceeding_firm_free_min_fraction: 0.0
 # A new object hides the surfaces behind it from the one camera (the table in its shadow is then
 # occupied in the model and unknown in the target): the extent growth would follow that table.
 extent_growth_max_m: 0.0
+# Instead the cells continue a short way over surface the other capture has no evidence for: the
+# band the builder leaves unknown in front of each surface (its 4 cm carve stop + half a voxel),
+# such as a new box's top where the old box stood (eval/README.md, "Profiles").
+unseen_growth_m: 0.05

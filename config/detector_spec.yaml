@@ -13,3 +13,4 @@ extent_center: false         # the volume-weighted mean of the cells
 extent_growth_max_m: 0.0     # bounds of the cells
 registration_max_shift_m: 0.0
 exceeding_firm_free_min_fraction: 0.0  # any free model leaf is evidence, however weak
+unseen_growth_m: 0.0         # a cluster is its inconsistent cells only

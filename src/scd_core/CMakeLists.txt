@@ -39,6 +39,7 @@ add_library(${PROJECT_NAME}
   src/bounding_box.cpp
   src/cell.cpp
   src/cell_export.cpp
+  src/cluster_growth.cpp
   src/clusters.cpp
   src/compact_octree.cpp
   src/confined_path.cpp
@@ -124,6 +125,7 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
 
   core_add_gtest(scd_test_core
+    test/test_cluster_growth.cpp
     test/test_compact_octree.cpp
     test/test_confined_path.cpp
     test/test_octree_write_faults.cpp

@@ -73,6 +73,8 @@ std::string DetectionConfig::validate() const
     return "model_firm_free_max_probability must be in (0, 0.5), got " + std::to_string(model_firm_free_max_probability);
   if (!std::isfinite(extent_growth_max_m) || extent_growth_max_m < 0.0)
     return "extent_growth_max_m must be finite and >= 0, got " + std::to_string(extent_growth_max_m);
+  if (!std::isfinite(unseen_growth_m) || unseen_growth_m < 0.0)
+    return "unseen_growth_m must be finite and >= 0, got " + std::to_string(unseen_growth_m);
   if (!std::isfinite(registration_max_shift_m) || registration_max_shift_m < 0.0)
     return "registration_max_shift_m must be finite and >= 0, got " + std::to_string(registration_max_shift_m);
   for (const Vec3& v : viewpoints_m)
@@ -101,6 +103,9 @@ bool DetectionConfig::profile(const std::string& name, DetectionConfig* config)
     // New objects cast shadows on a one-view model's surfaces (the table behind them): a
     // removed object's extent would grow over that hidden table.
     config->extent_growth_max_m = 0.0;
+    // The cells themselves continue a short way instead: over the band the builder leaves
+    // unknown in front of a surface (carve stop 0.04 m + half a voxel), not over a shadow.
+    config->unseen_growth_m = 0.05;
   }
   return true;
 }
@@ -119,6 +124,7 @@ DetectionConfig DetectionConfig::spec()
   config.occupied_min_probability = 0.0;
   config.registration_max_shift_m = 0.0;
   config.exceeding_firm_free_min_fraction = 0.0;
+  config.unseen_growth_m = 0.0;
   config.extent_center = false;
   config.extent_growth_max_m = 0.0;
   return config;

@@ -13,6 +13,7 @@
 
 #include <octomap/octomap_utils.h>
 
+#include "cluster_growth.h"
 #include "clusters.h"
 #include "extent_growth.h"
 #include "firm_free.h"
@@ -79,9 +80,14 @@ void clusterBothKinds(const DetectionAlgorithm& algorithm, const std::vector<Cel
   clusterAndFilter(algorithm, Kind::Exceeding, exceeding, resolution, config, &found);
   dropWeaklyFreeExceedingIn(&found, model, config.model_firm_free_max_probability,
                             config.exceeding_firm_free_min_fraction);
+  // Grown after the filters: only what passed them as a change is continued.
+  const int unseen_steps = toleranceVoxels(config.unseen_growth_m, resolution);
+  const BoundingBox* clip = config.searchable ? &config.searchable->box : nullptr;
+  growIntoUnseen(&found, 0, target, model, evidenceRule(config), unseen_steps, clip);
   out->insert(out->end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
   const std::size_t first_missing = out->size();
   clusterAndFilter(algorithm, Kind::Missing, missing, resolution, config, out);
+  growIntoUnseen(out, first_missing, model, target, evidenceRule(config), unseen_steps, clip);
   if (!config.extent_center)
     return;
   // The support may sit in the band the tolerance ring vetoes: look that far down, plus one.

@@ -182,7 +182,8 @@ CLI_JSON_NAMES = {"exceeding_ratio": "exceeding_ratio", "missing_ratio": "missin
                   "registration_max_shift_m": "registration_max_shift",
                   "exceeding_firm_free_min_fraction": "exceeding_firm_free_min_fraction",
                   "model_firm_free_max_probability": "model_firm_free_max_probability",
-                  "extent_growth_max_m": "extent_growth_max"}
+                  "extent_growth_max_m": "extent_growth_max",
+                  "unseen_growth_m": "unseen_growth"}
 
 
 def yaml_values(*names):

@@ -42,4 +42,4 @@ def test_detector_spec_yaml_sets_the_spec_values_of_node_params():
                       "occupied_min_probability": 0.0, "volume_threshold_m3": 0.001,
                       "min_extent_m": 0.0, "min_width_m": 0.0, "min_cells": 0,
                       "extent_center": False, "registration_max_shift_m": 0.0,
-                      "exceeding_firm_free_min_fraction": 0.0, "extent_growth_max_m": 0.0}
+                      "exceeding_firm_free_min_fraction": 0.0, "extent_growth_max_m": 0.0, "unseen_growth_m": 0.0}

@@ -112,6 +112,15 @@ struct DetectionConfig
   /// surface behind), while sensor specks are a handful. A pruned cell counts as the leaves it
   /// stands for. All three 0 = off.
   int min_cells = 10;
+  /// Octree mode: each kept cluster is continued over the surface next to it that its own tree
+  /// shows occupied and the other tree has no evidence for (no leaf, or one between the probability
+  /// margins), up to this far [m], rounded up
+  /// to whole voxels, >= 0: the builder leaves unknown the band just in front of every surface
+  /// (its carve stop, 0.04 m, plus half a voxel), so a change that reaches into the other
+  /// recording's band is cut there. Clusters are never joined. 0 = off (SPEC, and the robot
+  /// default, where extent_growth_max_m reaches over such surface with the bounds only); the
+  /// fixed-camera profile sets 0.05 (there the extent growth is off).
+  double unseen_growth_m = 0.0;
   /// Octree mode: where the sensor stood while the trees were recorded [m, tree frame] (a static
   /// camera: its one position). A cell is inconsistent only if the tree that calls it free had a
   /// line of sight to it from one of these (visibility.h): free space behind an occluder comes

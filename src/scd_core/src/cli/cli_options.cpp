@@ -36,6 +36,7 @@ bool applyValue(const std::string& flag, const std::string& value, CliOptions* o
     { "--min-extent", &o->config.min_extent_m },
     { "--min-width", &o->config.min_width_m },
     { "--extent-growth", &o->config.extent_growth_max_m },
+    { "--unseen-growth", &o->config.unseen_growth_m },
   };
   if (paths.count(flag))
   {
@@ -188,6 +189,7 @@ std::string cliUsage()
          "              [--profile robot|fixed-camera] [--semantics robust|spec]\n"
          "              [--exceeding-ratio 0] [--missing-ratio 0.05]\n"
          "              [--min-extent 0.05] [--min-width 0.04] [--min-cells 10] [--volume-threshold 0]\n"
+         "              [--unseen-growth 0.05]\n"
          "              [--tolerance 0.04] [--free-max-probability 0.45]\n"
          "              [--occupied-min-probability 0.6] [--registration-max-shift 0]\n"
          "              [--exceeding-firm-free-min-fraction 0.5] [--model-firm-free-max-probability 0.2]\n"
@@ -199,6 +201,8 @@ std::string cliUsage()
          "Ratios and probabilities are fractions 0..1; --volume-threshold in m^3 (SPEC's summed cell\n"
          "volume, off by default); --min-extent (largest side), --min-width (second-largest side) in m and\n"
          "--min-cells (the object-sized filter); --tolerance in m.\n"
+         "--unseen-growth in m: a cluster continues this far over surface the other tree has no evidence for\n"
+         "(the builder's unknown band in front of each surface); 0 = off.\n"
          "--profile robot (default: recordings from a moving robot, tolerance 0.04) or fixed-camera (one\n"
          "static camera pose for both recordings: tolerance 0, no firm-free test).\n"
          "--exceeding-firm-free-min-fraction: an exceeding cluster needs this fraction of its volume firmly free in\n"

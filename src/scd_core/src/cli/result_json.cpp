@@ -100,6 +100,7 @@ void writeReportJson(const RunReport& r, std::ostream& out)
       << ",\n  \"volume_threshold\": " << number(r.config.volume_threshold_m3)
       << ",\n  \"min_extent\": " << number(r.config.min_extent_m)
       << ",\n  \"min_width\": " << number(r.config.min_width_m) << ",\n  \"min_cells\": " << r.config.min_cells
+      << ",\n  \"unseen_growth\": " << number(r.config.unseen_growth_m)
       << ",\n  \"tolerance\": " << number(r.config.tolerance_m)
       << ",\n  \"free_max_probability\": " << number(r.config.free_max_probability)
       << ",\n  \"occupied_min_probability\": " << number(r.config.occupied_min_probability)

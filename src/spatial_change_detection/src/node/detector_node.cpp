@@ -76,6 +76,8 @@ DetectorNode::DetectorNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
                                        this);
   ROS_INFO("exceeding clusters need %.0f %% of their volume firmly free in the model (p <= %.2f)",
            100.0 * node_config_.exceeding_firm_free_min_fraction, node_config_.model_firm_free_max_probability);
+  ROS_INFO("clusters continue up to %.3f m over surface the other map has no evidence for",
+           node_config_.unseen_growth_m);
   ROS_INFO("detector_node: mode %s, fixed_frame '%s', max_rate_hz %.2f, regions_namespace %s, algorithm %s, "
            "exceeding_ratio %.3f, "
            "missing_ratio %.3f, volume_threshold_m3 %.6f, min_extent_m %.3f, min_width_m %.3f, min_cells %d, tolerance_m %.3f, "
@@ -116,6 +118,7 @@ void DetectorNode::reconfigure(DetectorConfig& dynamic, uint32_t /*level*/)
   candidate.viewpoints_m = node_config_.viewpoints_m;
   candidate.exceeding_firm_free_min_fraction = node_config_.exceeding_firm_free_min_fraction;
   candidate.model_firm_free_max_probability = node_config_.model_firm_free_max_probability;
+  candidate.unseen_growth_m = node_config_.unseen_growth_m;
   const std::string error = candidate.validate();
   if (!error.empty())
   {

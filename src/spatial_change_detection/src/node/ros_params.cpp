@@ -83,6 +83,8 @@ std::string NodeConfig::validate() const
     return "~exceeding_firm_free_min_fraction must be in [0, 1]";
   if (!(model_firm_free_max_probability > 0.0 && model_firm_free_max_probability < 0.5))
     return "~model_firm_free_max_probability must be in (0, 0.5)";
+  if (!(std::isfinite(unseen_growth_m) && unseen_growth_m >= 0.0))
+    return "~unseen_growth_m must be finite and >= 0 [m]";
   const std::string head_on_error = head_on.validate();
   if (!head_on_error.empty())
     return "~camera_*/~head_on_*: " + head_on_error;
@@ -112,6 +114,7 @@ NodeConfig readNodeConfig(const ros::NodeHandle& pnh)
             config.exceeding_firm_free_min_fraction);
   pnh.param("model_firm_free_max_probability", config.model_firm_free_max_probability,
             config.model_firm_free_max_probability);
+  pnh.param("unseen_growth_m", config.unseen_growth_m, config.unseen_growth_m);
   XmlRpc::XmlRpcValue points;
   if (pnh.getParam("viewpoints_m", points) && !toPoints(points, &config.viewpoints_m))
     config.param_error = "~viewpoints_m must be a list of [x, y, z] points [m]";

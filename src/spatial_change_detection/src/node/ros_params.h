@@ -56,6 +56,9 @@ struct NodeConfig
   /// 0 = no such test. ~model_firm_free_max_probability: firmly free = probability <= this.
   double exceeding_firm_free_min_fraction = 0.5;
   double model_firm_free_max_probability = 0.2;
+  /// ~unseen_growth_m: octree mode, how far a cluster continues over surface the other tree has
+  /// no evidence for (DetectionConfig's field of that name) [m]; 0 = off.
+  double unseen_growth_m = 0.0;
   std::string param_error;  ///< a param that could not be read (validate() reports it)
 
   /// @return empty if valid, else what is wrong.
