@@ -135,6 +135,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_extent_growth.cpp
     test/test_fast_vs_thesis.cpp
     test/test_firm_free.cpp
+    test/test_growth_lookups.cpp
     test/test_incidence.cpp
     test/test_region_extent_centre.cpp
     test/test_registration_and_centre.cpp

@@ -7,14 +7,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <octomap/OcTreeKey.h>
 
 #include "scd_core/cell.h"
 #include "scd_core/types.h"
+#include "leaf_key_set.h"
+#include "search_cursor.h"
 
 namespace spatial_change_detection
 {
@@ -29,8 +32,12 @@ inline int extentGrowthSteps(double max_m, double resolution)
 
 using KeySet = std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash>;
 
-/// The keys of the leaf voxels of the cells, each also put in seen.
-inline std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, KeySet* seen)
+inline bool inserted(const std::pair<KeySet::iterator, bool>& result) { return result.second; }
+inline bool inserted(bool result) { return result; }
+
+/// The keys of the leaf voxels of the cells, each also put in seen (a KeySet or a LeafKeySet).
+template <class Set>
+std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, Set* seen)
 {
   std::vector<octomap::OcTreeKey> keys;
   for (const Cell& cell : cells)
@@ -42,7 +49,7 @@ inline std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, 
         for (int k = 0; k < side; ++k)
         {
           const octomap::OcTreeKey key(lo[0] + i, lo[1] + j, lo[2] + k);
-          if (seen->insert(key).second)
+          if (inserted(seen->insert(key)))
             keys.push_back(key);
         }
   }
@@ -57,18 +64,41 @@ struct GrowthRule
   int max_steps;           ///< voxels past the cells, at most
 };
 
-/// Leaf key -> index (from `begin`) of the cluster in [begin, end) whose cells hold it.
-using KeyOwners = std::unordered_map<octomap::OcTreeKey, std::size_t, octomap::OcTreeKey::KeyHash>;
+/// Leaf key -> index (from `begin`) of the cluster in [begin, end) whose cells hold it: sorted
+/// packed keys, built once per kind and looked up only for voxels the growth's own tree holds
+/// occupied (a hash map's node per cell cost as much as the walks).
+class KeyOwners
+{
+public:
+  void add(const octomap::OcTreeKey& key, std::size_t owner) { entries_.emplace_back(pack(key), owner); }
+  void seal() { std::sort(entries_.begin(), entries_.end()); }
+
+  /// The owner of the key, or null if no cell holds it.
+  const std::size_t* find(const octomap::OcTreeKey& key) const
+  {
+    const std::uint64_t packed = pack(key);
+    const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(packed, std::size_t{ 0 }));
+    return it != entries_.end() && it->first == packed ? &it->second : nullptr;
+  }
+
+private:
+  static std::uint64_t pack(const octomap::OcTreeKey& key)
+  {
+    return (std::uint64_t{ key[0] } << 32) | (std::uint64_t{ key[1] } << 16) | key[2];
+  }
+  std::vector<std::pair<std::uint64_t, std::size_t>> entries_;
+};
 
 inline KeyOwners cellOwners(const std::vector<Cluster>& clusters, std::size_t begin, std::size_t end)
 {
   KeyOwners owners;
   for (std::size_t i = begin; i < end; ++i)
   {
-    KeySet keys;
+    LeafKeySet keys;
     for (const octomap::OcTreeKey& key : leafKeys(clusters[i].cells, &keys))
-      owners[key] = i - begin;
+      owners.add(key, i - begin);
   }
+  owners.seal();
   return owners;
 }
 
@@ -76,19 +106,75 @@ inline KeyOwners cellOwners(const std::vector<Cluster>& clusters, std::size_t be
 /// of another cluster of the kind (the growth stops there: a piece of the same object, maybe).
 /// What passes besides unseen space: the band the tolerance ring vetoed beside an unchanged
 /// surface, and inconsistent cells the filters dropped (specks, outside the searchable box).
+/// Own occupancy is tested first: most neighbours fail it, and every cell of a cluster passes it.
 template <class Tree>
-bool mayGrowInto(const Tree& own, const Tree& other, const octomap::OcTreeKey& key, const GrowthRule& rule,
-                 const KeyOwners& owners, std::size_t self, bool* piece)
+bool mayGrowInto(SearchCursor<Tree>* own, SearchCursor<Tree>* other, const Tree& own_tree, const Tree& other_tree,
+                 const octomap::OcTreeKey& key, const GrowthRule& rule, const KeyOwners& owners, std::size_t self,
+                 bool* piece)
 {
-  const auto owner = owners.find(key);
-  *piece = owner != owners.end() && owner->second != self;
+  *piece = false;
+  const auto* mine = own->search(key);
+  if (!mine || !own_tree.isNodeOccupied(mine) || mine->getLogOdds() < rule.own_min_log_odds)
+    return false;
+  const std::size_t* owner = owners.find(key);
+  *piece = owner && *owner != self;
   if (*piece)
     return false;
-  const auto* mine = own.search(key);
-  if (!mine || !own.isNodeOccupied(mine) || mine->getLogOdds() < rule.own_min_log_odds)
-    return false;
-  const auto* theirs = other.search(key);
-  return !theirs || !other.isNodeOccupied(theirs);
+  const auto* theirs = other->search(key);
+  return !theirs || !other_tree.isNodeOccupied(theirs);
+}
+
+/// growExtent's walk, with `seen` the set of the voxels looked at (a LeafKeyGrid or a LeafKeySet).
+template <class Tree, class Seen>
+void growWalk(Cluster* cluster, const Tree& own, const Tree& other, const GrowthRule& rule, const KeyOwners& owners,
+              std::size_t self, int max_steps, int bottom, int top, Seen* seen, KeySet* touched)
+{
+  const double res = own.getResolution();
+  SearchCursor<Tree> own_cursor(own), other_cursor(other);
+  std::vector<octomap::OcTreeKey> frontier = leafKeys(cluster->cells, seen);
+  std::array<int, 3> lo_key{ { 65535, 65535, 65535 } }, hi_key{ { -1, -1, -1 } };
+  for (int step = 0; step < max_steps && !frontier.empty(); ++step)
+  {
+    std::vector<octomap::OcTreeKey> next;
+    for (const octomap::OcTreeKey& key : frontier)
+    {
+      // The 26 neighbours inside the key range and within the cells' height.
+      const int z_lo = std::max(-1, bottom - key[2]), z_hi = std::min(1, top - key[2]);
+      const int y_lo = key[1] > 0 ? -1 : 0, y_hi = key[1] < 65535 ? 1 : 0;
+      const int x_lo = key[0] > 0 ? -1 : 0, x_hi = key[0] < 65535 ? 1 : 0;
+      for (int dz = z_lo; dz <= z_hi; ++dz)
+        for (int dy = y_lo; dy <= y_hi; ++dy)
+          for (int dx = x_lo; dx <= x_hi; ++dx)
+          {
+            if (dx == 0 && dy == 0 && dz == 0)
+              continue;
+            const octomap::OcTreeKey neighbour(key[0] + dx, key[1] + dy, key[2] + dz);
+            if (!seen->insert(neighbour))
+              continue;
+            bool piece = false;
+            if (!mayGrowInto(&own_cursor, &other_cursor, own, other, neighbour, rule, owners, self, &piece))
+            {
+              if (piece)
+                touched->insert(neighbour);
+              continue;
+            }
+            next.push_back(neighbour);
+            for (int i = 0; i < 3; ++i)
+            {
+              lo_key[i] = std::min<int>(lo_key[i], neighbour[i]);
+              hi_key[i] = std::max<int>(hi_key[i], neighbour[i]);
+            }
+          }
+    }
+    frontier.swap(next);
+  }
+  if (hi_key[0] < 0)
+    return;
+  for (int i = 0; i < 3; ++i)
+  {
+    cluster->min[i] = std::min(cluster->min[i], (lo_key[i] - kLeafKeyOffset) * res);
+    cluster->max[i] = std::max(cluster->max[i], (hi_key[i] + 1 - kLeafKeyOffset) * res);
+  }
 }
 
 /**
@@ -113,46 +199,24 @@ void growExtent(Cluster* cluster, const Tree& own, const Tree& other, const Grow
   const int max_steps = std::min(rule.max_steps, static_cast<int>(std::floor(largest / res + 1e-6)));
   if (max_steps <= 0 || cluster->cells.empty())
     return;
-  KeySet seen;
-  std::vector<octomap::OcTreeKey> frontier = leafKeys(cluster->cells, &seen);
   const int bottom = static_cast<int>(std::lround(cluster->min[2] / res)) + kLeafKeyOffset;
   const int top = static_cast<int>(std::lround(cluster->max[2] / res)) + kLeafKeyOffset - 1;
-  std::array<int, 3> lo_key{ { 65535, 65535, 65535 } }, hi_key{ { -1, -1, -1 } };
-  for (int step = 0; step < max_steps && !frontier.empty(); ++step)
+  // The walk stays within max_steps of the cells, and within their height.
+  std::array<int, 3> lo{ { 0, 0, bottom } }, hi{ { 0, 0, top } };
+  for (int i = 0; i < 2; ++i)
   {
-    std::vector<octomap::OcTreeKey> next;
-    for (const octomap::OcTreeKey& key : frontier)
-      for (int d = 0; d < 27; ++d)
-      {
-        const std::array<int, 3> n{ { key[0] + d % 3 - 1, key[1] + d / 3 % 3 - 1, key[2] + d / 9 - 1 } };
-        if (d == 13 || n[2] < bottom || n[2] > top || *std::min_element(n.begin(), n.end()) < 0 ||
-            *std::max_element(n.begin(), n.end()) > 65535)
-          continue;
-        const octomap::OcTreeKey neighbour(n[0], n[1], n[2]);
-        bool piece = false;
-        if (!seen.insert(neighbour).second)
-          continue;
-        if (!mayGrowInto(own, other, neighbour, rule, owners, self, &piece))
-        {
-          if (piece)
-            touched->insert(neighbour);
-          continue;
-        }
-        next.push_back(neighbour);
-        for (int i = 0; i < 3; ++i)
-        {
-          lo_key[i] = std::min(lo_key[i], n[i]);
-          hi_key[i] = std::max(hi_key[i], n[i]);
-        }
-      }
-    frontier.swap(next);
+    lo[i] = std::max(0, static_cast<int>(std::lround(cluster->min[i] / res)) + kLeafKeyOffset - max_steps);
+    hi[i] = std::min(65535, static_cast<int>(std::lround(cluster->max[i] / res)) + kLeafKeyOffset - 1 + max_steps);
   }
-  if (hi_key[0] < 0)
-    return;
-  for (int i = 0; i < 3; ++i)
+  if (LeafKeyGrid::fits(lo, hi))
   {
-    cluster->min[i] = std::min(cluster->min[i], (lo_key[i] - kLeafKeyOffset) * res);
-    cluster->max[i] = std::max(cluster->max[i], (hi_key[i] + 1 - kLeafKeyOffset) * res);
+    LeafKeyGrid seen(lo, hi);
+    growWalk(cluster, own, other, rule, owners, self, max_steps, bottom, top, &seen, touched);
+  }
+  else
+  {
+    LeafKeySet seen;
+    growWalk(cluster, own, other, rule, owners, self, max_steps, bottom, top, &seen, touched);
   }
 }
 

@@ -38,10 +38,10 @@ inline void mergeTouchingPieces(std::vector<Cluster>* clusters, std::size_t begi
   for (std::size_t i = 0; i < n; ++i)
     for (const octomap::OcTreeKey& key : touched[i])
     {
-      const auto it = owner.find(key);
-      if (it == owner.end() || find(it->second) == find(i))
+      const std::size_t* other = owner.find(key);
+      if (!other || find(*other) == find(i))
         continue;
-      root[std::max(find(i), find(it->second))] = std::min(find(i), find(it->second));
+      root[std::max(find(i), find(*other))] = std::min(find(i), find(*other));
       merged = true;
     }
   if (!merged)
