@@ -4,11 +4,13 @@
 // (incremental_detection.cpp) take alike, so the two give the same clusters.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <octomap/octomap_utils.h>
@@ -58,8 +60,22 @@ void growAndJoin(std::vector<Cluster>* out, std::size_t begin, std::size_t end, 
     return;
   const KeyOwners owners = cellOwners(*out, begin, end);
   std::vector<KeySet> touched(end - begin);
-  for (std::size_t i = begin; i < end; ++i)
-    growExtent(&(*out)[i], own, other, growth, owners, i - begin, &touched[i - begin]);
+  // Each cluster's growth reads the trees and the owners and writes only its own cluster and
+  // touched set, so the clusters are shared out over two threads (as the comparison's walks
+  // are): on the 64-rack bench the growth was a fifth of the cycle.
+  std::atomic<std::size_t> next{ begin };
+  auto work = [&]() {
+    for (std::size_t i = next++; i < end; i = next++)
+      growExtent(&(*out)[i], own, other, growth, owners, i - begin, &touched[i - begin]);
+  };
+  if (end - begin >= 2)
+  {
+    std::thread helper(work);
+    work();
+    helper.join();
+  }
+  else
+    work();
   mergeTouchingPieces(out, begin, end, owners, touched, resolution);
 }
 
