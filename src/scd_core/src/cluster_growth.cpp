@@ -1,21 +1,15 @@
 #include "cluster_growth.h"
 
-#include <cstdint>
-#include <unordered_set>
 #include <utility>
 
 #include "clusters.h"
+#include "leaf_key_set.h"
 
 namespace spatial_change_detection
 {
 namespace
 {
 using Key = octomap::OcTreeKey;
-
-std::uint64_t pack(const Key& k)
-{
-  return (std::uint64_t{ k[0] } << 32) | (std::uint64_t{ k[1] } << 16) | std::uint64_t{ k[2] };
-}
 
 /// Calls visit(neighbour) for the 26 neighbours of k inside the key range.
 template <class Visit>
@@ -31,18 +25,6 @@ void forNeighbours(const Key& k, Visit visit)
         visit(Key(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
                   static_cast<octomap::key_type>(z)));
       }
-}
-
-/// Every finest key of a cell (a coarse cell stands for all its leaves).
-void appendLeafKeys(const Cell& cell, std::vector<Key>* out)
-{
-  const Key lo = cell.minKey();
-  const int span = 1 << (kMaxDepth - cell.depth);
-  for (int z = 0; z < span; ++z)
-    for (int y = 0; y < span; ++y)
-      for (int x = 0; x < span; ++x)
-        out->push_back(Key(static_cast<octomap::key_type>(lo[0] + x), static_cast<octomap::key_type>(lo[1] + y),
-                           static_cast<octomap::key_type>(lo[2] + z)));
 }
 
 /// The leaf at k if `own` shows occupied evidence there and `other` no evidence either way.
@@ -70,15 +52,12 @@ void growIn(std::vector<Cluster>* clusters, std::size_t first, const Tree& own, 
   const std::size_t n = clusters->size() > first ? clusters->size() - first : 0;
   if (n == 0 || max_voxels <= 0)
     return;
-  std::unordered_set<std::uint64_t> taken;  // leaves of every cluster, grown or not
+  // Every leaf looked at: the clusters' own, the grown ones, and those unseenSurface refused
+  // (its answer does not depend on the cluster asking, so no leaf is looked up twice).
+  LeafKeySet looked;
   std::vector<std::vector<Key>> frontier(n);
   for (std::size_t i = 0; i < n; ++i)
-  {
-    for (const Cell& cell : (*clusters)[first + i].cells)
-      appendLeafKeys(cell, &frontier[i]);
-    for (const Key& k : frontier[i])
-      taken.insert(pack(k));
-  }
+    frontier[i] = leafKeys((*clusters)[first + i].cells, &looked);
   std::vector<std::vector<Cell>> grown(n);
   for (int step = 0; step < max_voxels; ++step)
     for (std::size_t i = 0; i < n; ++i)
@@ -87,9 +66,8 @@ void growIn(std::vector<Cluster>* clusters, std::size_t first, const Tree& own, 
       for (const Key& k : frontier[i])
         forNeighbours(k, [&](const Key& nk) {
           Cell leaf;
-          if (!taken.count(pack(nk)) && unseenSurface(own, other, rule, clip, nk, &leaf))
+          if (looked.insert(nk) && unseenSurface(own, other, rule, clip, nk, &leaf))
           {
-            taken.insert(pack(nk));
             grown[i].push_back(leaf);
             next.push_back(nk);
           }

@@ -32,30 +32,6 @@ inline int extentGrowthSteps(double max_m, double resolution)
 
 using KeySet = std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash>;
 
-inline bool inserted(const std::pair<KeySet::iterator, bool>& result) { return result.second; }
-inline bool inserted(bool result) { return result; }
-
-/// The keys of the leaf voxels of the cells, each also put in seen (a KeySet or a LeafKeySet).
-template <class Set>
-std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, Set* seen)
-{
-  std::vector<octomap::OcTreeKey> keys;
-  for (const Cell& cell : cells)
-  {
-    const octomap::OcTreeKey lo = cell.minKey();
-    const int side = 1 << (kMaxDepth - cell.depth);
-    for (int i = 0; i < side; ++i)
-      for (int j = 0; j < side; ++j)
-        for (int k = 0; k < side; ++k)
-        {
-          const octomap::OcTreeKey key(lo[0] + i, lo[1] + j, lo[2] + k);
-          if (inserted(seen->insert(key)))
-            keys.push_back(key);
-        }
-  }
-  return keys;
-}
-
 /// What the growth may pass: own evidence of occupied space that the other tree does not hold
 /// occupied and that is no cell of another cluster of the kind.
 struct GrowthRule
@@ -70,22 +46,18 @@ struct GrowthRule
 class KeyOwners
 {
 public:
-  void add(const octomap::OcTreeKey& key, std::size_t owner) { entries_.emplace_back(pack(key), owner); }
+  void add(const octomap::OcTreeKey& key, std::size_t owner) { entries_.emplace_back(packKey(key), owner); }
   void seal() { std::sort(entries_.begin(), entries_.end()); }
 
   /// The owner of the key, or null if no cell holds it.
   const std::size_t* find(const octomap::OcTreeKey& key) const
   {
-    const std::uint64_t packed = pack(key);
+    const std::uint64_t packed = packKey(key);
     const auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(packed, std::size_t{ 0 }));
     return it != entries_.end() && it->first == packed ? &it->second : nullptr;
   }
 
 private:
-  static std::uint64_t pack(const octomap::OcTreeKey& key)
-  {
-    return (std::uint64_t{ key[0] } << 32) | (std::uint64_t{ key[1] } << 16) | key[2];
-  }
   std::vector<std::pair<std::uint64_t, std::size_t>> entries_;
 };
 

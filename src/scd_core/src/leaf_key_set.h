@@ -11,8 +11,16 @@
 
 #include <octomap/OcTreeKey.h>
 
+#include "scd_core/cell.h"
+
 namespace spatial_change_detection
 {
+/// A leaf key as one number: x << 32 | y << 16 | z (no key has the top 16 bits set).
+inline std::uint64_t packKey(const octomap::OcTreeKey& key)
+{
+  return (std::uint64_t{ key[0] } << 32) | (std::uint64_t{ key[1] } << 16) | key[2];
+}
+
 class LeafKeySet
 {
 public:
@@ -21,18 +29,13 @@ public:
   {
     if (2 * (size_ + 1) > slots_.size())
       grow();
-    return place(pack(key));
+    return place(packKey(key));
   }
 
   std::size_t size() const { return size_; }
 
 private:
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{ 0 };  // no packed key has the top bits set
-
-  static std::uint64_t pack(const octomap::OcTreeKey& key)
-  {
-    return (std::uint64_t{ key[0] } << 32) | (std::uint64_t{ key[1] } << 16) | key[2];
-  }
 
   static std::size_t slotOf(std::uint64_t packed, std::size_t mask)
   {
@@ -116,4 +119,26 @@ private:
   std::size_t nx_, nxy_;
   std::vector<std::uint64_t> bits_;
 };
+
+/// The keys of the leaf voxels of the cells (a coarse cell stands for all its leaves), each also
+/// put in seen (a LeafKeySet or a LeafKeyGrid); keys already there are left out.
+template <class Set>
+std::vector<octomap::OcTreeKey> leafKeys(const std::vector<Cell>& cells, Set* seen)
+{
+  std::vector<octomap::OcTreeKey> keys;
+  for (const Cell& cell : cells)
+  {
+    const octomap::OcTreeKey lo = cell.minKey();
+    const int side = 1 << (kMaxDepth - cell.depth);
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j)
+        for (int k = 0; k < side; ++k)
+        {
+          const octomap::OcTreeKey key(lo[0] + i, lo[1] + j, lo[2] + k);
+          if (seen->insert(key))
+            keys.push_back(key);
+        }
+  }
+  return keys;
+}
 }  // namespace spatial_change_detection
