@@ -98,22 +98,33 @@ public:
         while (q != e && in_child(*q))
           ++q;
       bool child_created = false;
-      if (!model_.nodeChildExists(node, child))
-      {
-        // Same rule as OccupancyOcTreeBase::updateNodeRecurs: a childless old node is a pruned
-        // leaf and is expanded; otherwise only the requested child is created.
-        if (!model_.nodeHasChildren(node) && !created)
-          nodes_.expandNode(node);
-        else
-        {
-          nodes_.createNodeChild(node, child);
-          child_created = true;
-        }
-        *changed = true;
-      }
-      visit(model_.getNodeChild(node, child), child_created, p, q);
+      octomap::OcTreeNode* next = ensureChild(node, child, created, &child_created, changed);
+      visit(next, child_created, p, q);
       p = q;
     }
+  }
+
+  /**
+   * The child of `node` (created: node was made in this scan), made if missing by
+   * OccupancyOcTreeBase::updateNodeRecurs's rule: a childless old node is a pruned leaf and is
+   * expanded; otherwise only the requested child is created (*child_created). Sets *changed if
+   * it made anything.
+   */
+  octomap::OcTreeNode* ensureChild(octomap::OcTreeNode* node, unsigned child, bool created, bool* child_created,
+                                   bool* changed)
+  {
+    if (!model_.nodeChildExists(node, child))
+    {
+      if (!model_.nodeHasChildren(node) && !created)
+        nodes_.expandNode(node);
+      else
+      {
+        nodes_.createNodeChild(node, child);
+        *child_created = true;
+      }
+      *changed = true;
+    }
+    return model_.getNodeChild(node, child);
   }
 
   /**
@@ -177,19 +188,8 @@ private:
     {
       const unsigned child = unsigned(*p >> 1) & 7u;
       bool child_created = false;
-      if (!model_.nodeChildExists(node, child))
-      {
-        // As in forEachChild.
-        if (!model_.nodeHasChildren(node) && !created)
-          nodes_.expandNode(node);
-        else
-        {
-          nodes_.createNodeChild(node, child);
-          child_created = true;
-        }
-        changed = true;
-      }
-      changed |= leaf(model_.getNodeChild(node, child), child_created, p, p + 1);
+      octomap::OcTreeNode* next = ensureChild(node, child, created, &child_created, &changed);
+      changed |= leaf(next, child_created, p, p + 1);
     }
     if (changed)
       reevaluate(node);
